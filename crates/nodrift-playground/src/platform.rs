@@ -1,0 +1,105 @@
+//! The little the app needs from its host: the URL hash, a clock, and (on the web) the
+//! read-only test hook `window.__nodrift`.
+
+use eframe::egui;
+
+/// What the test hook publishes.
+pub struct Hook<'a> {
+    /// Current tab key.
+    pub tab: &'static str,
+    /// Frames the app has drawn.
+    pub frames: u64,
+    /// Frames the drift simulator has run.
+    pub frames_simulated: u64,
+    /// Smoothed interval between frames, ms.
+    pub frame_ms: f32,
+    /// Worst interval of the last 120 frames, ms.
+    pub worst_frame_ms: f32,
+    /// Smoothed CPU time per frame, ms.
+    pub cpu_ms: f32,
+    /// The wgpu backend.
+    pub backend: &'a str,
+    /// Whether 3D is drawn.
+    pub has_3d: bool,
+    /// Named widget rectangles (points = CSS pixels relative to the canvas).
+    pub widgets: &'a [(String, egui::Rect)],
+    /// A few numbers describing the current view's state.
+    pub state: &'a [(&'static str, f64)],
+}
+
+#[cfg(target_arch = "wasm32")]
+mod imp {
+    use super::Hook;
+    use wasm_bindgen::JsValue;
+
+    pub fn read_hash() -> Option<String> {
+        web_sys::window()?.location().hash().ok()
+    }
+
+    pub fn write_hash(hash: &str) {
+        if let Some(window) = web_sys::window()
+            && let Ok(history) = window.history()
+        {
+            let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(hash));
+        }
+    }
+
+    pub fn now_ms() -> f64 {
+        web_sys::window().and_then(|w| w.performance()).map_or_else(js_sys::Date::now, |p| p.now())
+    }
+
+    fn set(obj: &js_sys::Object, key: &str, value: impl Into<JsValue>) {
+        let _ = js_sys::Reflect::set(obj, &JsValue::from_str(key), &value.into());
+    }
+
+    pub fn publish_hook(hook: &Hook<'_>) {
+        let Some(window) = web_sys::window() else { return };
+        let obj = js_sys::Object::new();
+        set(&obj, "tab", hook.tab);
+        set(&obj, "frames", hook.frames as f64);
+        set(&obj, "framesSimulated", hook.frames_simulated as f64);
+        set(&obj, "frameMs", f64::from(hook.frame_ms));
+        set(&obj, "worstFrameMs", f64::from(hook.worst_frame_ms));
+        set(&obj, "cpuMs", f64::from(hook.cpu_ms));
+        set(&obj, "backend", hook.backend);
+        set(&obj, "has3d", hook.has_3d);
+        let widgets = js_sys::Object::new();
+        for (name, r) in hook.widgets {
+            let arr = js_sys::Array::new();
+            for v in [r.min.x, r.min.y, r.width(), r.height()] {
+                arr.push(&JsValue::from_f64(f64::from(v)));
+            }
+            set(&widgets, name, arr);
+        }
+        set(&obj, "widgets", widgets);
+        let state = js_sys::Object::new();
+        for (k, v) in hook.state {
+            set(&state, k, *v);
+        }
+        set(&obj, "state", state);
+        let _ = js_sys::Object::freeze(&obj);
+        set(&window, "__nodrift", obj);
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod imp {
+    use super::Hook;
+    use std::sync::OnceLock;
+    use std::time::Instant;
+
+    pub fn read_hash() -> Option<String> {
+        None
+    }
+
+    pub fn write_hash(_hash: &str) {}
+
+    pub fn now_ms() -> f64 {
+        static START: OnceLock<Instant> = OnceLock::new();
+        START.get_or_init(Instant::now).elapsed().as_secs_f64() * 1000.0
+    }
+
+    pub fn publish_hook(_hook: &Hook<'_>) {}
+}
+
+pub use imp::{now_ms, publish_hook, read_hash, write_hash};

@@ -1,0 +1,373 @@
+//! Quaternion basics: the seed's Table 1, vector rotation, axis-angle (Eq. 4) and matrices
+//! (Eq. 6 and Listing 1), on [`glam::Quat`].
+//!
+//! glam's `Quat` stores `[x, y, z, w]` and its arithmetic (`+`, `*`, `conjugate`, `dot`) is
+//! already right; what this module adds is what glam leaves to the caller: validation, inputs
+//! that need not be unit length, and accuracy where f32 formulas lose it (the angle between two
+//! nearly equal rotations, matrices of rotations near 180 degrees, scaled matrices).
+//!
+//! | seed, Table 1 | here |
+//! | --- | --- |
+//! | addition `q + q'` | [`add`] (glam's `+`) |
+//! | multiplication `q q'` | [`mul`] (the Hamilton product) and [`compose`] (renormalized) |
+//! | conjugate `q*` | [`conjugate`] |
+//! | norm `N(q) = w² + x² + y² + z²` | [`norm`] |
+//! | inverse `q* / N(q)` | [`inverse`] |
+//! | unit quaternion | [`normalize`], [`is_unit`] |
+//! | identity `[1, (0, 0, 0)]` | [`IDENTITY`] |
+//!
+//! The seed prints the vector part of the product as `v × v' + ww' + w'v`; the correct form,
+//! implemented here, is `v × v' + w v' + w' v`.
+//!
+//! Inside, conversions compute in `f64` from the `f32` inputs and round once at the end: it costs
+//! a few nanoseconds and removes the error that f32 intermediates add.
+
+use glam::{DMat3, DQuat, DVec3, Mat3, Mat4, Quat, Vec3, Vec4};
+
+use crate::error::{Error, Result};
+
+/// The identity rotation `[x, y, z, w] = [0, 0, 0, 1]`.
+pub const IDENTITY: Quat = Quat::IDENTITY;
+
+/// How far `|q|` may be from 1 for [`is_unit`]: a few f32 rounding steps.
+pub const UNIT_TOLERANCE: f32 = 1e-5;
+
+/// `q + r`, component-wise (Table 1). Not a rotation in general.
+#[inline]
+#[must_use]
+pub fn add(q: Quat, r: Quat) -> Quat {
+    q + r
+}
+
+/// The Hamilton product `q r` (Table 1): first `r`, then `q`, when both are rotations.
+///
+/// Not renormalized, so that it is the exact algebraic product of any two quaternions. To chain
+/// rotations frame after frame without drift, use [`compose`].
+#[inline]
+#[must_use]
+pub fn mul(q: Quat, r: Quat) -> Quat {
+    q * r
+}
+
+/// Composes two rotations: the unit quaternion of `q r` (first `r`, then `q`).
+///
+/// The product of two unit quaternions is unit in exact arithmetic, but each f32 product adds
+/// rounding error and `|q|` random-walks away from 1 (about 3e-3 after 10^6 products in
+/// gl-matrix and glam). Renormalizing each product keeps it within 1e-7.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] or [`Error::ZeroLength`] when an input is not a valid rotation.
+///
+/// ```
+/// use nodrift::{glam::Quat, quat};
+/// let step = Quat::from_rotation_y(0.001);
+/// let mut q = Quat::IDENTITY;
+/// for _ in 0..100_000 {
+///     q = quat::compose(q, step)?;
+/// }
+/// assert!((q.length() - 1.0).abs() < 1e-6);
+/// # Ok::<(), nodrift::Error>(())
+/// ```
+#[inline]
+pub fn compose(q: Quat, r: Quat) -> Result<Quat> {
+    // In f64 from normalized inputs: the product of huge or tiny f32 quaternions still works.
+    let p = unit_f64(q, "q")? * unit_f64(r, "r")?;
+    Ok(p.normalize().as_quat())
+}
+
+/// The conjugate `q* = [-x, -y, -z, w]` (Table 1); the inverse of a unit quaternion.
+#[inline]
+#[must_use]
+pub fn conjugate(q: Quat) -> Quat {
+    q.conjugate()
+}
+
+/// The norm `N(q) = x² + y² + z² + w²` as the seed defines it (the squared length).
+#[inline]
+#[must_use]
+pub fn norm(q: Quat) -> f32 {
+    q.length_squared()
+}
+
+/// Whether `|q|` is within [`UNIT_TOLERANCE`] of 1.
+#[inline]
+#[must_use]
+pub fn is_unit(q: Quat) -> bool {
+    q.is_finite() && (q.length() - 1.0).abs() <= UNIT_TOLERANCE
+}
+
+/// The inverse `q^-1 = q* / N(q)` (Table 1), for any non-zero quaternion.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] for NaN or infinite components, [`Error::ZeroLength`] for a zero
+/// quaternion (which has no inverse).
+pub fn inverse(q: Quat) -> Result<Quat> {
+    check_finite(q, "q")?;
+    let d = q.as_dquat();
+    let n = d.length_squared();
+    if n == 0.0 || !n.is_finite() {
+        // Squares of huge f32 values still fit in f64, so only zero lands here in practice.
+        return Err(Error::ZeroLength { arg: "q" });
+    }
+    let inv = d.conjugate() * (1.0 / n);
+    let out = inv.as_quat();
+    if !out.is_finite() {
+        return Err(Error::OutOfRange {
+            arg: "q",
+            expected: "a length whose inverse fits in f32 (above about 3e-39)",
+        });
+    }
+    Ok(out)
+}
+
+/// `q / |q|`, computed in f64 so that tiny (denormal) and huge quaternions normalize too.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] or [`Error::ZeroLength`].
+pub fn normalize(q: Quat) -> Result<Quat> {
+    unit(q, "q")
+}
+
+/// Rotates `v` by `q`: `v' = q v q^-1` with `v = [0, v]` (the seed's formula).
+///
+/// `q` need not be unit: `q v q^-1` does not depend on `|q|`, so it is normalized first.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] when `q` or `v` is not finite, [`Error::ZeroLength`] for a zero `q`.
+pub fn rotate_vec3(q: Quat, v: Vec3) -> Result<Vec3> {
+    if !v.is_finite() {
+        return Err(Error::NonFinite { arg: "v" });
+    }
+    Ok(unit(q, "q")?.mul_vec3(v))
+}
+
+/// The rotation of `angle` radians about `axis` (Eq. 4): `q = [axis sin(angle/2), cos(angle/2)]`.
+///
+/// `axis` need not be unit length; it is normalized.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] for a non-finite axis or angle, [`Error::ZeroLength`] for a zero axis.
+///
+/// ```
+/// use nodrift::{glam::Vec3, quat};
+/// let q = quat::from_axis_angle(Vec3::new(0.0, 0.0, 2.0), std::f32::consts::FRAC_PI_2)?;
+/// let v = quat::rotate_vec3(q, Vec3::X)?;
+/// assert!((v - Vec3::Y).length() < 1e-6);
+/// # Ok::<(), nodrift::Error>(())
+/// ```
+pub fn from_axis_angle(axis: Vec3, angle: f32) -> Result<Quat> {
+    if !axis.is_finite() {
+        return Err(Error::NonFinite { arg: "axis" });
+    }
+    if !angle.is_finite() {
+        return Err(Error::NonFinite { arg: "angle" });
+    }
+    let a = axis.as_dvec3();
+    let len = a.length();
+    if len == 0.0 {
+        return Err(Error::ZeroLength { arg: "axis" });
+    }
+    let (s, c) = (f64::from(angle) * 0.5).sin_cos();
+    let v = a * (s / len);
+    Ok(DQuat::from_xyzw(v.x, v.y, v.z, c).as_quat())
+}
+
+/// The axis (unit) and angle (radians, in `[0, pi]`) of the rotation `q`, the inverse of Eq. 4.
+///
+/// `q` and `-q` give the same result (at exactly 180 degrees, the axis whose first non-zero
+/// component is positive). The identity gives the axis `+X` and angle 0. The angle is
+/// `2 atan2(|v|, |w|)`, accurate for tiny angles (where `2 acos(w)` loses half the digits).
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] or [`Error::ZeroLength`] for an invalid `q`.
+pub fn to_axis_angle(q: Quat) -> Result<(Vec3, f32)> {
+    let d = canonical_f64(q, "q")?;
+    let v = DVec3::new(d.x, d.y, d.z);
+    let s = v.length();
+    if s == 0.0 {
+        return Ok((Vec3::X, 0.0));
+    }
+    let angle = 2.0 * s.atan2(d.w);
+    Ok(((v / s).as_vec3(), angle as f32))
+}
+
+/// The rotation matrix of `q` (Eq. 6, corrected), for column vectors: `M v == q v q^-1`.
+///
+/// The seed prints Eq. 6 for row vectors with two typos: entry (0,1) must be `2xy + 2wz` and
+/// entry (1,2) must be `2yz + 2wx`. This is its transpose, the column-vector form, computed
+/// from the normalized `q`.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] or [`Error::ZeroLength`] for an invalid `q`.
+pub fn to_mat3(q: Quat) -> Result<Mat3> {
+    Ok(DMat3::from_quat(unit_f64(q, "q")?).as_mat3())
+}
+
+/// The rotation of a 3x3 matrix as a unit quaternion (the seed's Listing 1, made robust).
+///
+/// Accepts any rotation, including those near 180 degrees, and matrices whose columns are
+/// scaled (the scale is divided out) or slightly non-orthogonal (drifted: the nearest rotation
+/// in the sense of Shepperd's method is returned). Computed in f64 with the branch on the
+/// largest of `trace, m00, m11, m22` so that no square root of a small, cancelled number is taken,
+/// then renormalized. The sign is chosen so that `w >= 0`.
+///
+/// # Errors
+///
+/// - [`Error::NonFinite`] for NaN or infinite entries,
+/// - [`Error::SingularMatrix`] when a column is zero or the columns are (nearly) dependent,
+/// - [`Error::Reflection`] when the determinant is negative: no rotation equals a mirror.
+///   [`crate::trs::Trs::from_mat4`] moves a reflection into the scale instead.
+pub fn from_mat3(m: &Mat3) -> Result<Quat> {
+    if !m.is_finite() {
+        return Err(Error::NonFinite { arg: "m" });
+    }
+    let m = m.as_dmat3();
+    let cols = [m.x_axis, m.y_axis, m.z_axis];
+    let mut unit_cols = [DVec3::ZERO; 3];
+    for (u, c) in unit_cols.iter_mut().zip(cols) {
+        let len = c.length();
+        if len == 0.0 {
+            return Err(Error::SingularMatrix { determinant: 0.0 });
+        }
+        *u = c / len;
+    }
+    let r = DMat3::from_cols(unit_cols[0], unit_cols[1], unit_cols[2]);
+    let det = r.determinant();
+    // Unit columns: det is the volume they span, 1 for a rotation, 0 for dependent columns.
+    if det.abs() < 1e-6 {
+        return Err(Error::SingularMatrix {
+            determinant: m.determinant() as f32,
+        });
+    }
+    if det < 0.0 {
+        return Err(Error::Reflection {
+            determinant: m.determinant() as f32,
+        });
+    }
+    Ok(shepperd(&r).as_quat())
+}
+
+/// The rotation of the upper-left 3x3 of a 4x4 matrix; see [`from_mat3`].
+///
+/// # Errors
+///
+/// As [`from_mat3`], and [`Error::ProjectiveMatrix`] when the bottom row is not `0 0 0 1`.
+pub fn from_mat4(m: &Mat4) -> Result<Quat> {
+    if !m.is_finite() {
+        return Err(Error::NonFinite { arg: "m" });
+    }
+    if m.row(3) != Vec4::W {
+        return Err(Error::ProjectiveMatrix);
+    }
+    from_mat3(&Mat3::from_mat4(*m))
+}
+
+/// The angle in radians, in `[0, pi]`, of the rotation that takes `a` to `b`.
+///
+/// Computed as `2 atan2(|v|, |w|)` of `a^-1 b` in f64: exact to f32 rounding for every angle,
+/// down to the smallest. (`acos(2 d² - 1)` and `2 acos(|d|)` read angles below about 1e-4 rad
+/// as 0, and can return NaN for a quaternion against itself.) `q` and `-q` are the same
+/// rotation and give 0.
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] or [`Error::ZeroLength`] for an invalid input.
+///
+/// ```
+/// use nodrift::{glam::Quat, quat};
+/// let a = Quat::from_rotation_z(0.3);
+/// let b = Quat::from_rotation_z(0.3 + 1e-6);
+/// let angle = quat::angle_between(a, b)?;
+/// assert!((angle - 1e-6).abs() < 1e-7);
+/// # Ok::<(), nodrift::Error>(())
+/// ```
+pub fn angle_between(a: Quat, b: Quat) -> Result<f32> {
+    let a = unit_f64(a, "a")?;
+    let b = unit_f64(b, "b")?;
+    Ok(angle_between_f64(a, b) as f32)
+}
+
+/// `angle_between` for already normalized f64 quaternions.
+pub(crate) fn angle_between_f64(a: DQuat, b: DQuat) -> f64 {
+    let d = a.conjugate() * b;
+    let v = DVec3::new(d.x, d.y, d.z).length();
+    2.0 * v.atan2(d.w.abs())
+}
+
+/// Shepperd's method on an orthonormal f64 matrix; returns a unit quaternion with `w >= 0`.
+fn shepperd(r: &DMat3) -> DQuat {
+    let (m00, m11, m22) = (r.x_axis.x, r.y_axis.y, r.z_axis.z);
+    // Column-major: r.col(j)[i] is entry (i, j).
+    let m01 = r.y_axis.x;
+    let m02 = r.z_axis.x;
+    let m10 = r.x_axis.y;
+    let m12 = r.z_axis.y;
+    let m20 = r.x_axis.z;
+    let m21 = r.y_axis.z;
+    let trace = m00 + m11 + m22;
+    let q = if trace >= m00 && trace >= m11 && trace >= m22 {
+        let s = 2.0 * (1.0 + trace).sqrt();
+        DQuat::from_xyzw((m21 - m12) / s, (m02 - m20) / s, (m10 - m01) / s, 0.25 * s)
+    } else if m00 >= m11 && m00 >= m22 {
+        let s = 2.0 * (1.0 + m00 - m11 - m22).sqrt();
+        DQuat::from_xyzw(0.25 * s, (m01 + m10) / s, (m02 + m20) / s, (m21 - m12) / s)
+    } else if m11 >= m22 {
+        let s = 2.0 * (1.0 + m11 - m00 - m22).sqrt();
+        DQuat::from_xyzw((m01 + m10) / s, 0.25 * s, (m12 + m21) / s, (m02 - m20) / s)
+    } else {
+        let s = 2.0 * (1.0 + m22 - m00 - m11).sqrt();
+        DQuat::from_xyzw((m02 + m20) / s, (m12 + m21) / s, 0.25 * s, (m10 - m01) / s)
+    };
+    let q = q.normalize();
+    if q.w < 0.0 { -q } else { q }
+}
+
+/// Fails with [`Error::NonFinite`] naming `arg` when `q` has NaN or infinite components.
+#[inline]
+pub(crate) fn check_finite(q: Quat, arg: &'static str) -> Result<()> {
+    if q.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::NonFinite { arg })
+    }
+}
+
+/// `q` normalized in f64, or the error naming `arg`.
+pub(crate) fn unit_f64(q: Quat, arg: &'static str) -> Result<DQuat> {
+    check_finite(q, arg)?;
+    let d = q.as_dquat();
+    let len = d.length();
+    if len == 0.0 {
+        return Err(Error::ZeroLength { arg });
+    }
+    Ok(d / len)
+}
+
+/// `q` normalized in f64 and moved to the hemisphere `w >= 0`; at exactly 180 degrees
+/// (`w = 0`), where axis and -axis are the same rotation, the one whose first non-zero component
+/// is positive. So `q` and `-q` give the same axis and angle.
+pub(crate) fn canonical_f64(q: Quat, arg: &'static str) -> Result<DQuat> {
+    let d = unit_f64(q, arg)?;
+    let leading = [d.x, d.y, d.z]
+        .into_iter()
+        .find(|c| *c != 0.0)
+        .unwrap_or(0.0);
+    Ok(if d.w < 0.0 || (d.w == 0.0 && leading < 0.0) {
+        -d
+    } else {
+        d
+    })
+}
+
+/// `q` normalized (through f64), or the error naming `arg`.
+#[inline]
+pub(crate) fn unit(q: Quat, arg: &'static str) -> Result<Quat> {
+    Ok(unit_f64(q, arg)?.as_quat())
+}
