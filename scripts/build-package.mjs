@@ -64,7 +64,12 @@ if (args.includes("--if-stale") && existsSync(stamp) && readFileSync(stamp, "utf
 
 // 1. cargo. RUSTFLAGS applies to the whole build (glam must see the target feature too).
 const rustflags = [process.env.RUSTFLAGS ?? "", simd ? "-C target-feature=+simd128" : ""].join(" ").trim();
-run("cargo", ["build", "-p", "nodrift-wasm", "--lib", "--target", "wasm32-unknown-unknown", "--profile", "wasm-release"], {
+// `strip = false` here only: wasm-bindgen needs the target_features section that stripping
+// removes; wasm-opt strips names and debug info at the end instead.
+run("cargo", [
+  "build", "-p", "nodrift-wasm", "--lib", "--target", "wasm32-unknown-unknown", "--profile", "wasm-release",
+  "--config", "profile.wasm-release.strip=false",
+], {
   env: { ...process.env, RUSTFLAGS: rustflags, CARGO_TARGET_DIR: targetDir },
 });
 const wasmIn = join(targetDir, "wasm32-unknown-unknown", "wasm-release", "nodrift_wasm.wasm");
@@ -84,7 +89,7 @@ const features = [
   "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue",
   ...(simd ? ["--enable-simd"] : []),
 ];
-run(wasmOpt, ["-Oz", ...features, join(stage, "nodrift_bg.wasm"), "-o", join(stage, "nodrift_bg.opt.wasm")]);
+run(wasmOpt, ["-Oz", ...features, "--strip-debug", "--strip-producers", "--strip-target-features", join(stage, "nodrift_bg.wasm"), "-o", join(stage, "nodrift_bg.opt.wasm")]);
 
 // 4. Assemble dist/.
 let glue = readFileSync(join(stage, "nodrift.js"), "utf8");
@@ -123,7 +128,26 @@ glue = patch(
   "throw new Error(__nodrift_message(getStringFromWasm0(arg0, arg1)));",
   "reword wasm-bindgen's throw",
 );
+// Arrays and strings: a clear TypeError naming the parameter instead of "Cannot read
+// properties of undefined (reading 'length')" from deep inside the glue.
+glue = patch(glue, /(?<!function )passArrayF32ToWasm0\((\w+), /g, 'passArrayF32ToWasm0(__nodrift_array($1, "$1"), ', "check array arguments");
+glue = patch(glue, /(?<!function )passStringToWasm0\((\w+), /g, 'passStringToWasm0(__nodrift_string($1, "$1"), ', "check string arguments");
 glue += `
+function __nodrift_describe(v) {
+    return v === null ? "null" : typeof v === "object" ? (v.constructor?.name ?? "an object") : typeof v;
+}
+function __nodrift_array(a, name) {
+    if (a === null || typeof a !== "object" || typeof a.length !== "number") {
+        throw new TypeError(\`\\\`\${name}\\\` must be a Float32Array or an array of numbers, got \${__nodrift_describe(a)}\`);
+    }
+    return a;
+}
+function __nodrift_string(s, name) {
+    if (typeof s !== "string") {
+        throw new TypeError(\`\\\`\${name}\\\` must be a string, got \${__nodrift_describe(s)}\`);
+    }
+    return s;
+}
 function __nodrift_message(m) {
     if (m === "null pointer passed to rust") return "this object was already freed (by free() or \`using\`); it cannot be used any more";
     if (m.startsWith("recursive use of an object")) return "this object is in use by a call that has not returned (re-entrant use)";

@@ -32,10 +32,12 @@ mod imp {
     use super::Hook;
     use wasm_bindgen::JsValue;
 
+    /// The URL hash (`#...`), or `None` where there is no URL.
     pub fn read_hash() -> Option<String> {
         web_sys::window()?.location().hash().ok()
     }
 
+    /// Replaces the URL hash without adding a history entry.
     pub fn write_hash(hash: &str) {
         if let Some(window) = web_sys::window()
             && let Ok(history) = window.history()
@@ -44,6 +46,7 @@ mod imp {
         }
     }
 
+    /// Milliseconds from an arbitrary start, with sub-millisecond resolution where available.
     pub fn now_ms() -> f64 {
         web_sys::window().and_then(|w| w.performance()).map_or_else(js_sys::Date::now, |p| p.now())
     }
@@ -52,6 +55,7 @@ mod imp {
         let _ = js_sys::Reflect::set(obj, &JsValue::from_str(key), &value.into());
     }
 
+    /// Publishes the test hook (`window.__nodrift`, a frozen object).
     pub fn publish_hook(hook: &Hook<'_>) {
         let Some(window) = web_sys::window() else { return };
         let obj = js_sys::Object::new();
@@ -88,17 +92,21 @@ mod imp {
     use std::sync::OnceLock;
     use std::time::Instant;
 
+    /// The URL hash (`#...`), or `None` where there is no URL.
     pub fn read_hash() -> Option<String> {
         None
     }
 
+    /// Replaces the URL hash without adding a history entry.
     pub fn write_hash(_hash: &str) {}
 
+    /// Milliseconds from an arbitrary start, with sub-millisecond resolution where available.
     pub fn now_ms() -> f64 {
         static START: OnceLock<Instant> = OnceLock::new();
         START.get_or_init(Instant::now).elapsed().as_secs_f64() * 1000.0
     }
 
+    /// Publishes the test hook (`window.__nodrift`, a frozen object).
     pub fn publish_hook(_hook: &Hook<'_>) {}
 }
 

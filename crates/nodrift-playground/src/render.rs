@@ -45,7 +45,7 @@ const STATIC_MESHES: [StaticMesh; 6] = [
 ];
 
 /// What a draw takes its vertices from.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub enum Geometry {
     /// One of the static meshes.
     Static(StaticMesh),
@@ -97,8 +97,9 @@ impl Camera {
     #[must_use]
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         let dist = (self.eye - self.target).length().max(1e-3);
-        let proj = Mat4::perspective_rh(self.fov_y, aspect.max(1e-3), dist * 0.05, dist * 8.0);
-        proj * Mat4::look_at_rh(self.eye, self.target, self.up)
+        // wgpu's clip space: z in [0, 1], y up (glam calls that the DirectX convention).
+        let proj = nodrift::glam::camera::rh::proj::directx::perspective(self.fov_y, aspect.max(1e-3), dist * 0.05, dist * 8.0);
+        proj * nodrift::glam::camera::rh::view::look_at_mat4(self.eye, self.target, self.up)
     }
 }
 
@@ -178,7 +179,7 @@ impl Scene {
 fn segment_model(a: Vec3, b: Vec3, radius: f32) -> Option<Mat4> {
     let d = b - a;
     let len = d.length();
-    if !(len > 1e-7) {
+    if len.is_nan() || len <= 1e-7 {
         return None;
     }
     let z = d / len;

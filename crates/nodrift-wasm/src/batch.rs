@@ -3,12 +3,13 @@
 //! The layout is that of `nodrift::batch` (packed arrays of one kind each: quaternions
 //! `x y z w`, vectors `x y z`, column-major 4x4 matrices), which is also what three.js
 //! `InstancedMesh.instanceMatrix.array` and WebGL instance buffers hold. The output array
-//! comes first, as in gl-matrix; it may be the same array as an input.
+//! comes first, as in gl-matrix; it must be a `Float32Array` and may be the same array as
+//! an input. On error `out` is left unchanged.
 
 use nodrift::batch;
 use wasm_bindgen::prelude::*;
 
-use crate::util::{err, finite, parse_order};
+use crate::util::{finite, parse_order, with_out};
 
 /// Composes `n` transforms into column-major 4x4 matrices:
 /// `out[16i..16i+16] = T(translations[i]) * R(rotations[i]) * S(scales[i])`, the matrix of
@@ -17,10 +18,17 @@ use crate::util::{err, finite, parse_order};
 /// floats and `out` `16n`. Rotations are used as given (unit expected); values are not
 /// checked (NaN in, NaN out).
 ///
-/// @throws {Error} naming the array whose length does not fit; `out` is then unchanged.
+/// @throws {Error} naming the array whose length does not fit.
 #[wasm_bindgen(js_name = composeTrs)]
-pub fn compose_trs(out: &mut [f32], translations: &[f32], rotations: &[f32], scales: &[f32]) -> Result<(), JsError> {
-    batch::compose_trs(translations, rotations, scales, out).map_err(err("composeTrs"))
+pub fn compose_trs(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    translations: &[f32],
+    rotations: &[f32],
+    scales: &[f32],
+) -> Result<(), JsError> {
+    with_out("composeTrs", out, |out| {
+        batch::compose_trs(translations, rotations, scales, out)
+    })
 }
 
 /// Multiplies `n` pairs of quaternions: `out[i] = a[i] * b[i]` (first `b[i]`, then `a[i]`),
@@ -28,8 +36,12 @@ pub fn compose_trs(out: &mut [f32], translations: &[f32], rotations: &[f32], sca
 ///
 /// @throws {Error} naming the array whose length does not fit.
 #[wasm_bindgen(js_name = mulQuats)]
-pub fn mul_quats(out: &mut [f32], a: &[f32], b: &[f32]) -> Result<(), JsError> {
-    batch::mul_quats(a, b, out).map_err(err("mulQuats"))
+pub fn mul_quats(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    a: &[f32],
+    b: &[f32],
+) -> Result<(), JsError> {
+    with_out("mulQuats", out, |out| batch::mul_quats(a, b, out))
 }
 
 /// Multiplies `n` pairs of column-major 4x4 matrices: `out[i] = a[i] * b[i]` (as gl-matrix
@@ -37,8 +49,12 @@ pub fn mul_quats(out: &mut [f32], a: &[f32], b: &[f32]) -> Result<(), JsError> {
 ///
 /// @throws {Error} naming the array whose length does not fit.
 #[wasm_bindgen(js_name = mulMat4s)]
-pub fn mul_mat4s(out: &mut [f32], a: &[f32], b: &[f32]) -> Result<(), JsError> {
-    batch::mul_mat4s(a, b, out).map_err(err("mulMat4s"))
+pub fn mul_mat4s(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    a: &[f32],
+    b: &[f32],
+) -> Result<(), JsError> {
+    with_out("mulMat4s", out, |out| batch::mul_mat4s(a, b, out))
 }
 
 /// Slerps `n` pairs at one parameter: `out[i] = slerp(a[i], b[i], t)` (shortest arc,
@@ -46,11 +62,17 @@ pub fn mul_mat4s(out: &mut [f32], a: &[f32], b: &[f32]) -> Result<(), JsError> {
 /// `n = a.length / 4`.
 ///
 /// @throws {Error} naming the array whose length does not fit, for a non-finite `t`, or for
-/// a zero or non-finite quaternion (then `out` holds the results before it).
+/// a zero or non-finite quaternion.
 #[wasm_bindgen(js_name = slerpQuats)]
-pub fn slerp_quats(out: &mut [f32], a: &[f32], b: &[f32], t: f32) -> Result<(), JsError> {
+pub fn slerp_quats(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    a: &[f32],
+    b: &[f32],
+    t: f32,
+) -> Result<(), JsError> {
     const F: &str = "slerpQuats";
-    batch::slerp_quats(a, b, finite(F, "t", t)?, out).map_err(err(F))
+    let t = finite(F, "t", t)?;
+    with_out(F, out, |out| batch::slerp_quats(a, b, t, out))
 }
 
 /// Slerps `n` pairs, each at its own parameter: `out[i] = slerp(a[i], b[i], t[i])`.
@@ -58,8 +80,15 @@ pub fn slerp_quats(out: &mut [f32], a: &[f32], b: &[f32], t: f32) -> Result<(), 
 ///
 /// @throws {Error} as `slerpQuats`.
 #[wasm_bindgen(js_name = slerpQuatsEach)]
-pub fn slerp_quats_each(out: &mut [f32], a: &[f32], b: &[f32], t: &[f32]) -> Result<(), JsError> {
-    batch::slerp_quats_each(a, b, t, out).map_err(err("slerpQuatsEach"))
+pub fn slerp_quats_each(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    a: &[f32],
+    b: &[f32],
+    t: &[f32],
+) -> Result<(), JsError> {
+    with_out("slerpQuatsEach", out, |out| {
+        batch::slerp_quats_each(a, b, t, out)
+    })
 }
 
 /// Transforms `n` points by one column-major 4x4 `matrix` (`w = 1`): `out[i] = M p[i]`,
@@ -68,8 +97,14 @@ pub fn slerp_quats_each(out: &mut [f32], a: &[f32], b: &[f32], t: &[f32]) -> Res
 ///
 /// @throws {Error} naming the array whose length does not fit.
 #[wasm_bindgen(js_name = transformPoints)]
-pub fn transform_points(out: &mut [f32], matrix: &[f32], points: &[f32]) -> Result<(), JsError> {
-    batch::transform_points(matrix, points, out).map_err(err("transformPoints"))
+pub fn transform_points(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    matrix: &[f32],
+    points: &[f32],
+) -> Result<(), JsError> {
+    with_out("transformPoints", out, |out| {
+        batch::transform_points(matrix, points, out)
+    })
 }
 
 /// Rotates `n` vectors, each by its own quaternion: `out[i] = q[i] v[i] q[i]^-1`.
@@ -77,8 +112,14 @@ pub fn transform_points(out: &mut [f32], matrix: &[f32], points: &[f32]) -> Resu
 ///
 /// @throws {Error} naming the array whose length does not fit.
 #[wasm_bindgen(js_name = rotateVec3s)]
-pub fn rotate_vec3s(out: &mut [f32], rotations: &[f32], vectors: &[f32]) -> Result<(), JsError> {
-    batch::rotate_vec3s(rotations, vectors, out).map_err(err("rotateVec3s"))
+pub fn rotate_vec3s(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    rotations: &[f32],
+    vectors: &[f32],
+) -> Result<(), JsError> {
+    with_out("rotateVec3s", out, |out| {
+        batch::rotate_vec3s(rotations, vectors, out)
+    })
 }
 
 /// Converts `n` triples of Euler angles (radians, positional: see `Quat.fromEuler`) in
@@ -87,34 +128,41 @@ pub fn rotate_vec3s(out: &mut [f32], rotations: &[f32], vectors: &[f32]) -> Resu
 /// @throws {Error} for an unknown order, or naming the array whose length does not fit.
 #[wasm_bindgen(js_name = eulerToQuats)]
 pub fn euler_to_quats(
-    out: &mut [f32],
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
     angles: &[f32],
     #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
 ) -> Result<(), JsError> {
     const F: &str = "eulerToQuats";
-    batch::from_euler(parse_order(F, order)?, angles, out).map_err(err(F))
+    let o = parse_order(F, order)?;
+    with_out(F, out, |out| batch::from_euler(o, angles, out))
 }
 
 /// Converts `n` quaternions into Euler angles of `order` (radians, positional; the ranges
 /// and gimbal-lock handling of `Quat.toEuler`). `n = quats.length / 4`; `out` holds `3n`.
 ///
 /// @throws {Error} for an unknown order, naming the array whose length does not fit, or for
-/// a zero or non-finite quaternion (then `out` holds the angles before it).
+/// a zero or non-finite quaternion.
 #[wasm_bindgen(js_name = quatsToEuler)]
 pub fn quats_to_euler(
-    out: &mut [f32],
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
     quats: &[f32],
     #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
 ) -> Result<(), JsError> {
     const F: &str = "quatsToEuler";
-    batch::to_euler(parse_order(F, order)?, quats, out).map_err(err(F))
+    let o = parse_order(F, order)?;
+    with_out(F, out, |out| batch::to_euler(o, quats, out))
 }
 
 /// Normalizes `n` quaternions: `out[i] = q[i] / |q[i]|` (in f64). `n = quats.length / 4`.
 ///
 /// @throws {Error} naming the array whose length does not fit, or for a zero or non-finite
-/// quaternion (then `out` holds the results before it).
+/// quaternion.
 #[wasm_bindgen(js_name = normalizeQuats)]
-pub fn normalize_quats(out: &mut [f32], quats: &[f32]) -> Result<(), JsError> {
-    batch::normalize_quats(quats, out).map_err(err("normalizeQuats"))
+pub fn normalize_quats(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
+    quats: &[f32],
+) -> Result<(), JsError> {
+    with_out("normalizeQuats", out, |out| {
+        batch::normalize_quats(quats, out)
+    })
 }

@@ -68,8 +68,15 @@ export interface DriftSeries {
 }
 "#;
 
-const OPTIONS: [&str; 7] =
-    ["scale", "anglePerFrame", "axis", "source", "quantizeGrid", "mantissaBits", "seriesPointsPerDecade"];
+const OPTIONS: [&str; 7] = [
+    "scale",
+    "anglePerFrame",
+    "axis",
+    "source",
+    "quantizeGrid",
+    "mantissaBits",
+    "seriesPointsPerDecade",
+];
 
 /// The seed's drift experiment: every "set rotation" strategy applied to its own copy of a
 /// pose, frame after frame, with the scale and orthogonality errors measured in f64. The naive
@@ -87,12 +94,22 @@ fn get(options: &JsValue, key: &str) -> Option<JsValue> {
 }
 
 fn number(key: &str, v: &JsValue) -> Result<f64, JsError> {
-    v.as_f64().ok_or_else(|| fail("new DriftSimulator", &format!("`options.{key}` must be a number")))
+    v.as_f64().ok_or_else(|| {
+        fail(
+            "new DriftSimulator",
+            &format!("`options.{key}` must be a number"),
+        )
+    })
 }
 
 #[allow(clippy::cast_possible_truncation)]
 fn vector(key: &str, v: &JsValue) -> Result<Vec3, JsError> {
-    let bad = || fail("new DriftSimulator", &format!("`options.{key}` must be an array of 3 numbers"));
+    let bad = || {
+        fail(
+            "new DriftSimulator",
+            &format!("`options.{key}` must be an array of 3 numbers"),
+        )
+    };
     if !v.is_object() {
         return Err(bad());
     }
@@ -125,7 +142,10 @@ impl DriftSimulator {
             for key in js_sys::Object::keys(&o).iter() {
                 let key = key.as_string().unwrap_or_default();
                 if !OPTIONS.contains(&key.as_str()) {
-                    return Err(fail(F, &format!("unknown option `{key}`: expected {}", OPTIONS.join(", "))));
+                    return Err(fail(
+                        F,
+                        &format!("unknown option `{key}`: expected {}", OPTIONS.join(", ")),
+                    ));
                 }
             }
             if let Some(v) = get(ov, "scale") {
@@ -144,7 +164,12 @@ impl DriftSimulator {
                 p.source = match v.as_string().as_deref() {
                     Some("fresh") => RotationSource::FreshFromAngle,
                     Some("incremental") => RotationSource::IncrementalProduct,
-                    _ => return Err(fail(F, "`options.source` must be \"fresh\" or \"incremental\"")),
+                    _ => {
+                        return Err(fail(
+                            F,
+                            "`options.source` must be \"fresh\" or \"incremental\"",
+                        ));
+                    }
                 };
             }
             if let Some(v) = get(ov, "quantizeGrid") {
@@ -154,24 +179,30 @@ impl DriftSimulator {
                 p.mantissa_bits = if v.is_null() {
                     None
                 } else {
-                    Some(count(F, "options.mantissaBits", number("mantissaBits", &v)?, 23.0)? as u32)
+                    Some(
+                        count(F, "options.mantissaBits", number("mantissaBits", &v)?, 23.0)? as u32,
+                    )
                 };
             }
             if let Some(v) = get(ov, "seriesPointsPerDecade") {
                 let n = number("seriesPointsPerDecade", &v)?;
-                p.series_points_per_decade = count(F, "options.seriesPointsPerDecade", n, 1000.0)? as u32;
+                p.series_points_per_decade =
+                    count(F, "options.seriesPointsPerDecade", n, 1000.0)? as u32;
             }
         }
         drift::Simulator::new(p).map(DriftSimulator).map_err(|e| {
             // The core names its fields in snake_case; name the JS options instead.
-            let mut m = e.to_string();
+            let mut m = crate::util::message(&e);
             for (from, to) in [
                 ("`scale`", "`options.scale`"),
                 ("`axis`", "`options.axis`"),
                 ("`angle_per_frame`", "`options.anglePerFrame`"),
                 ("`quantize_grid`", "`options.quantizeGrid`"),
                 ("`mantissa_bits`", "`options.mantissaBits`"),
-                ("`series_points_per_decade`", "`options.seriesPointsPerDecade`"),
+                (
+                    "`series_points_per_decade`",
+                    "`options.seriesPointsPerDecade`",
+                ),
             ] {
                 m = m.replace(from, to);
             }
@@ -183,14 +214,22 @@ impl DriftSimulator {
     /// `quantized_scale`, `gram_schmidt`, `trs`.
     #[wasm_bindgen(unchecked_return_type = "DriftStrategy[]")]
     pub fn strategies() -> js_sys::Array {
-        Strategy::ALL.iter().map(|s| JsValue::from_str(s.name())).collect()
+        Strategy::ALL
+            .iter()
+            .map(|s| JsValue::from_str(s.name()))
+            .collect()
     }
 
     /// Runs `frames` more frames (an integer, up to 2^53).
     ///
     /// @throws {Error} unless `frames` is a non-negative integer.
     pub fn step(&mut self, frames: f64) -> Result<(), JsError> {
-        let n = count("DriftSimulator.step", "frames", frames, 9_007_199_254_740_992.0)?;
+        let n = count(
+            "DriftSimulator.step",
+            "frames",
+            frames,
+            9_007_199_254_740_992.0,
+        )?;
         self.0.step(n);
         Ok(())
     }
@@ -217,7 +256,11 @@ impl DriftSimulator {
     /// What was measured so far, for every strategy in the order of `strategies()`.
     #[wasm_bindgen(unchecked_return_type = "DriftResult[]")]
     pub fn results(&self) -> js_sys::Array {
-        self.0.strategy_results().iter().map(|r| JsValue::from(result_object(r))).collect()
+        self.0
+            .strategy_results()
+            .iter()
+            .map(|r| JsValue::from(result_object(r)))
+            .collect()
     }
 
     /// The downsampled history of `strategy`, for plotting.
@@ -237,7 +280,11 @@ impl DriftSimulator {
         let o = js_sys::Object::new();
         set(&o, "frames", js_sys::Float64Array::from(&frames[..]));
         set(&o, "scaleErrors", js_sys::Float64Array::from(&scale[..]));
-        set(&o, "orthogonalityErrors", js_sys::Float64Array::from(&ortho[..]));
+        set(
+            &o,
+            "orthogonalityErrors",
+            js_sys::Float64Array::from(&ortho[..]),
+        );
         Ok(o)
     }
 }
@@ -259,8 +306,17 @@ fn result_object(r: &drift::StrategyResult) -> js_sys::Object {
         .map(|row| {
             let t = js_sys::Object::new();
             set(&t, "rate", row.rate);
-            set(&t, "frame", row.frame.map_or(JsValue::NULL, |f| JsValue::from_f64(f as f64)));
-            set(&t, "secondsAt60Hz", row.seconds_at_60hz.map_or(JsValue::NULL, JsValue::from_f64));
+            set(
+                &t,
+                "frame",
+                row.frame
+                    .map_or(JsValue::NULL, |f| JsValue::from_f64(f as f64)),
+            );
+            set(
+                &t,
+                "secondsAt60Hz",
+                row.seconds_at_60hz.map_or(JsValue::NULL, JsValue::from_f64),
+            );
             JsValue::from(t)
         })
         .collect();

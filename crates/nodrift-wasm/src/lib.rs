@@ -41,3 +41,10 @@ pub use matrix::*;
 pub use pool::TransformPool;
 pub use quat::Quat;
 pub use trs::Trs;
+
+/// The message the bindings give a core error (for the tests: it must equal its `Display`).
+#[doc(hidden)]
+#[must_use]
+pub fn error_message_for_tests(e: &nodrift::Error) -> String {
+    util::message(e)
+}

@@ -1,23 +1,10 @@
 //! The seed's "set rotation" strategies on column-major `Float32Array(16)` matrices.
 
-use nodrift::glam::Mat4;
 use nodrift::matrix;
 use wasm_bindgen::prelude::*;
 
 use crate::quat::Quat;
-use crate::util::{err, f32s, finite, mat4, vec3};
-
-/// Reads `m` (16 finite floats) into a `Mat4`, calls `f`, and writes the result back.
-fn in_place(
-    func: &'static str,
-    m: &mut [f32],
-    f: impl FnOnce(&mut Mat4) -> nodrift::Result<()>,
-) -> Result<(), JsError> {
-    let mut mat = mat4(func, "m", m)?;
-    f(&mut mat).map_err(err(func))?;
-    m.copy_from_slice(&mat.to_cols_array());
-    Ok(())
-}
+use crate::util::{err, f32s, finite, mat4, mat4_in_place, vec3};
 
 /// The seed's first listing, in place on the column-major matrix `m` (`Float32Array(16)`):
 /// read the scale from the column lengths, build the 3x3 from `rotation`, rescale it, write it
@@ -28,10 +15,13 @@ fn in_place(
 /// about 200 frames), and a reflection is lost. Kept, clearly named, for comparison; use
 /// `Trs.setRotation` or `setRotationAndScale`.
 ///
-/// @throws {Error} unless `m` has 16 finite values.
+/// @throws {Error} unless `m` is a `Float32Array` of 16 finite values.
 #[wasm_bindgen(js_name = setRotationNaive)]
-pub fn set_rotation_naive(m: &mut [f32], rotation: &Quat) -> Result<(), JsError> {
-    in_place("setRotationNaive", m, |mat| {
+pub fn set_rotation_naive(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] m: &JsValue,
+    rotation: &Quat,
+) -> Result<(), JsError> {
+    mat4_in_place("setRotationNaive", m, |mat| {
         matrix::set_rotation_naive(mat, rotation.0);
         Ok(())
     })
@@ -43,7 +33,7 @@ pub fn set_rotation_naive(m: &mut [f32], rotation: &Quat) -> Result<(), JsError>
 /// @throws {Error} unless `m` has 16 finite values; for a non-finite scale.
 #[wasm_bindgen(js_name = setRotationAndScale)]
 pub fn set_rotation_and_scale(
-    m: &mut [f32],
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] m: &JsValue,
     rotation: &Quat,
     sx: f32,
     sy: f32,
@@ -51,7 +41,7 @@ pub fn set_rotation_and_scale(
 ) -> Result<(), JsError> {
     const F: &str = "setRotationAndScale";
     let s = crate::util::xyz(F, "scale", sx, sy, sz)?;
-    in_place(F, m, |mat| {
+    mat4_in_place(F, m, |mat| {
         matrix::set_rotation_and_scale(mat, rotation.0, s);
         Ok(())
     })
@@ -63,8 +53,14 @@ pub fn set_rotation_and_scale(
 ///
 /// @throws {Error} unless `m` has 16 finite values; unless `grid` is finite and > 0.
 #[wasm_bindgen(js_name = setRotationQuantized)]
-pub fn set_rotation_quantized(m: &mut [f32], rotation: &Quat, grid: f32) -> Result<(), JsError> {
-    in_place("setRotationQuantized", m, |mat| matrix::set_rotation_quantized(mat, rotation.0, grid))
+pub fn set_rotation_quantized(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] m: &JsValue,
+    rotation: &Quat,
+    grid: f32,
+) -> Result<(), JsError> {
+    mat4_in_place("setRotationQuantized", m, |mat| {
+        matrix::set_rotation_quantized(mat, rotation.0, grid)
+    })
 }
 
 /// Gram-Schmidt re-orthonormalization of the rotation in the upper 3x3 of `m`, in place,
@@ -73,8 +69,14 @@ pub fn set_rotation_quantized(m: &mut [f32], rotation: &Quat, grid: f32) -> Resu
 ///
 /// @throws {Error} unless `m` has 16 finite values; for dependent (singular) columns.
 #[wasm_bindgen(js_name = orthonormalizeGramSchmidt)]
-pub fn orthonormalize_gram_schmidt(m: &mut [f32]) -> Result<(), JsError> {
-    in_place("orthonormalizeGramSchmidt", m, matrix::orthonormalize_gram_schmidt)
+pub fn orthonormalize_gram_schmidt(
+    #[wasm_bindgen(unchecked_param_type = "Float32Array")] m: &JsValue,
+) -> Result<(), JsError> {
+    mat4_in_place(
+        "orthonormalizeGramSchmidt",
+        m,
+        matrix::orthonormalize_gram_schmidt,
+    )
 }
 
 /// The scale as the naive strategy reads it: the lengths of the three columns of the upper 3x3
@@ -83,7 +85,9 @@ pub fn orthonormalize_gram_schmidt(m: &mut [f32]) -> Result<(), JsError> {
 /// @throws {Error} unless `m` has 16 finite values.
 #[wasm_bindgen(js_name = scaleOf)]
 pub fn scale_of(m: &[f32]) -> Result<js_sys::Float32Array, JsError> {
-    Ok(f32s(&matrix::scale_of(&mat4("scaleOf", "m", m)?).to_array()))
+    Ok(f32s(
+        &matrix::scale_of(&mat4("scaleOf", "m", m)?).to_array(),
+    ))
 }
 
 /// How far the upper 3x3 of `m` is from rotation times scale: the largest |cos| of the angle
@@ -92,7 +96,11 @@ pub fn scale_of(m: &[f32]) -> Result<js_sys::Float32Array, JsError> {
 /// @throws {Error} unless `m` has 16 finite values.
 #[wasm_bindgen(js_name = orthogonalityError)]
 pub fn orthogonality_error(m: &[f32]) -> Result<f32, JsError> {
-    Ok(matrix::orthogonality_error(&mat4("orthogonalityError", "m", m)?))
+    Ok(matrix::orthogonality_error(&mat4(
+        "orthogonalityError",
+        "m",
+        m,
+    )?))
 }
 
 /// `scale` (an array of 3) with each component snapped to the nearest non-zero multiple of
@@ -104,5 +112,7 @@ pub fn quantize_scale(scale: &[f32], grid: f32) -> Result<js_sys::Float32Array, 
     const F: &str = "quantizeScale";
     let s = vec3(F, "scale", scale)?;
     let g = finite(F, "grid", grid)?;
-    matrix::quantize_scale(s, g).map(|s| f32s(&s.to_array())).map_err(err(F))
+    matrix::quantize_scale(s, g)
+        .map(|s| f32s(&s.to_array()))
+        .map_err(err(F))
 }

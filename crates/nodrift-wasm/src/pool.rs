@@ -6,7 +6,7 @@ use nodrift::glam::{Quat, Vec3};
 use wasm_bindgen::prelude::*;
 
 use crate::trs::Trs;
-use crate::util::{count, err, fail, vec3};
+use crate::util::{count, err, fail, num_f64, vec3};
 
 /// Storage for `len` elements of `stride` floats whose first element is 16-byte aligned.
 struct Column {
@@ -41,11 +41,17 @@ impl Column {
         let memory: WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
         let s = self.get();
         #[allow(clippy::cast_possible_truncation)]
-        Float32Array::new_with_byte_offset_and_length(&memory.buffer(), s.as_ptr() as u32, s.len() as u32)
+        Float32Array::new_with_byte_offset_and_length(
+            &memory.buffer(),
+            s.as_ptr() as u32,
+            s.len() as u32,
+        )
     }
 }
 
-const IDENTITY_MAT4: [f32; 16] = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+const IDENTITY_MAT4: [f32; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
 
 /// `capacity` transforms whose translations, rotations, scales and matrices live in wasm
 /// memory, for work on many objects without copying: write the parts through the views,
@@ -77,8 +83,13 @@ impl TransformPool {
     /// @throws {Error} unless `capacity` is an integer from 0 to 2^24.
     #[wasm_bindgen(constructor)]
     pub fn new(capacity: f64) -> Result<TransformPool, JsError> {
-        let n = usize::try_from(count("new TransformPool", "capacity", capacity, 16_777_216.0)?)
-            .map_err(|_| fail("new TransformPool", "`capacity` is too large"))?;
+        let n = usize::try_from(count(
+            "new TransformPool",
+            "capacity",
+            capacity,
+            16_777_216.0,
+        )?)
+        .map_err(|_| fail("new TransformPool", "`capacity` is too large"))?;
         Ok(Self {
             translations: Column::new(n, 3, &[0.0; 3]),
             rotations: Column::new(n, 4, &Quat::IDENTITY.to_array()),
@@ -125,8 +136,13 @@ impl TransformPool {
     /// Composes every matrix from its translation, rotation and scale (`T * R * S`, as
     /// `composeTrs`), in place, with no copies.
     pub fn compose(&mut self) -> Result<(), JsError> {
-        batch::compose_trs(self.translations.get(), self.rotations.get(), self.scales.get(), self.matrices.get_mut())
-            .map_err(err("TransformPool.compose"))
+        batch::compose_trs(
+            self.translations.get(),
+            self.rotations.get(),
+            self.scales.get(),
+            self.matrices.get_mut(),
+        )
+        .map_err(err("TransformPool.compose"))
     }
 
     /// Renormalizes every rotation in place (after many incremental products).
@@ -149,7 +165,14 @@ impl TransformPool {
         let i = count(func, "index", index, max)?;
         match usize::try_from(i) {
             Ok(i) if i < self.len => Ok(i),
-            _ => Err(fail(func, &format!("`index` {index} is out of range for a pool of length {}", self.len))),
+            _ => Err(fail(
+                func,
+                &format!(
+                    "`index` {} is out of range for a pool of length {}",
+                    num_f64(index),
+                    self.len
+                ),
+            )),
         }
     }
 
@@ -158,8 +181,16 @@ impl TransformPool {
     /// @throws {Error} unless `index` is an integer below `length`.
     pub fn get(&self, index: f64) -> Result<Trs, JsError> {
         let i = self.index("TransformPool.get", index)?;
-        let (t, r, s) = (self.translations.get(), self.rotations.get(), self.scales.get());
-        let (t, r, s) = (&t[3 * i..3 * i + 3], &r[4 * i..4 * i + 4], &s[3 * i..3 * i + 3]);
+        let (t, r, s) = (
+            self.translations.get(),
+            self.rotations.get(),
+            self.scales.get(),
+        );
+        let (t, r, s) = (
+            &t[3 * i..3 * i + 3],
+            &r[4 * i..4 * i + 4],
+            &s[3 * i..3 * i + 3],
+        );
         Ok(Trs(nodrift::trs::Trs::new(
             Vec3::new(t[0], t[1], t[2]),
             Quat::from_xyzw(r[0], r[1], r[2], r[3]),

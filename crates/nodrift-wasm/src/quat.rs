@@ -4,7 +4,7 @@ use nodrift::glam::{self, Vec3};
 use nodrift::{euler, interp, quat};
 use wasm_bindgen::prelude::*;
 
-use crate::util::{err, f32s, finite, mat3, mat4, parse_order, quat4, set, vec3, xyz};
+use crate::util::{err, f32s, finite, mat3, mat4, num, parse_order, quat4, set, vec3, xyz};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS_EULER_ORDER: &'static str = r#"
@@ -90,7 +90,10 @@ impl Quat {
     /// @throws {Error} for a zero or non-finite axis or a non-finite angle.
     #[wasm_bindgen(js_name = fromAxisAngle)]
     pub fn from_axis_angle(ax: f32, ay: f32, az: f32, angle: f32) -> Result<Quat, JsError> {
-        Self::wrap(quat::from_axis_angle(Vec3::new(ax, ay, az), angle), "Quat.fromAxisAngle")
+        Self::wrap(
+            quat::from_axis_angle(Vec3::new(ax, ay, az), angle),
+            "Quat.fromAxisAngle",
+        )
     }
 
     /// The rotation of the Euler angles `a, b, c` (radians) in `order`. Positional, as in glam,
@@ -141,7 +144,10 @@ impl Quat {
     #[wasm_bindgen(js_name = fromRotationArc)]
     pub fn from_rotation_arc(from: &[f32], to: &[f32]) -> Result<Quat, JsError> {
         const F: &str = "Quat.fromRotationArc";
-        Self::wrap(interp::from_rotation_arc(vec3(F, "from", from)?, vec3(F, "to", to)?), F)
+        Self::wrap(
+            interp::from_rotation_arc(vec3(F, "from", from)?, vec3(F, "to", to)?),
+            F,
+        )
     }
 
     /// The rotation that turns `+Z` onto `forward` and `+Y` as close to `up` as it can
@@ -152,7 +158,10 @@ impl Quat {
     #[wasm_bindgen(js_name = lookRotation)]
     pub fn look_rotation(forward: &[f32], up: &[f32]) -> Result<Quat, JsError> {
         const F: &str = "Quat.lookRotation";
-        Self::wrap(interp::look_rotation(vec3(F, "forward", forward)?, vec3(F, "up", up)?), F)
+        Self::wrap(
+            interp::look_rotation(vec3(F, "forward", forward)?, vec3(F, "up", up)?),
+            F,
+        )
     }
 
     /// Spherical cubic interpolation (squad) between keys `q1` (at `t = 0`) and `q2` (at
@@ -169,7 +178,10 @@ impl Quat {
     /// @throws {Error} for a zero or non-finite key.
     #[wasm_bindgen(js_name = squadTangent)]
     pub fn squad_tangent(prev: &Quat, cur: &Quat, next: &Quat) -> Result<Quat, JsError> {
-        Self::wrap(interp::squad_tangent(prev.0, cur.0, next.0), "Quat.squadTangent")
+        Self::wrap(
+            interp::squad_tangent(prev.0, cur.0, next.0),
+            "Quat.squadTangent",
+        )
     }
 
     /// The `x` component.
@@ -305,7 +317,10 @@ impl Quat {
         &self,
         #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
     ) -> Result<bool, JsError> {
-        Ok(euler::is_gimbal_locked(parse_order("Quat.isGimbalLocked", order)?, self.0))
+        Ok(euler::is_gimbal_locked(
+            parse_order("Quat.isGimbalLocked", order)?,
+            self.0,
+        ))
     }
 
     /// The distance in radians of the Euler middle angle from gimbal lock in `order`: 0 at
@@ -326,7 +341,9 @@ impl Quat {
     /// @throws {Error} for a zero quaternion.
     #[wasm_bindgen(js_name = toMat3)]
     pub fn to_mat3(&self) -> Result<js_sys::Float32Array, JsError> {
-        quat::to_mat3(self.0).map(|m| f32s(&m.to_cols_array())).map_err(err("Quat.toMat3"))
+        quat::to_mat3(self.0)
+            .map(|m| f32s(&m.to_cols_array()))
+            .map_err(err("Quat.toMat3"))
     }
 
     /// The rotation matrix as a new column-major `Float32Array(16)`, no translation:
@@ -407,7 +424,8 @@ impl Quat {
     #[wasm_bindgen(js_name = swingTwist, unchecked_return_type = "SwingTwist")]
     pub fn swing_twist(&self, ax: f32, ay: f32, az: f32) -> Result<js_sys::Object, JsError> {
         const F: &str = "Quat.swingTwist";
-        let (swing, twist) = interp::swing_twist(self.0, xyz(F, "axis", ax, ay, az)?).map_err(err(F))?;
+        let (swing, twist) =
+            interp::swing_twist(self.0, xyz(F, "axis", ax, ay, az)?).map_err(err(F))?;
         let o = js_sys::Object::new();
         set(&o, "swing", Quat(swing));
         set(&o, "twist", Quat(twist));
@@ -418,6 +436,12 @@ impl Quat {
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
         let q = self.0;
-        format!("Quat({}, {}, {}, {})", q.x, q.y, q.z, q.w)
+        format!(
+            "Quat({}, {}, {}, {})",
+            num(q.x),
+            num(q.y),
+            num(q.z),
+            num(q.w)
+        )
     }
 }

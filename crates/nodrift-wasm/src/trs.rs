@@ -4,7 +4,7 @@ use nodrift::trs;
 use wasm_bindgen::prelude::*;
 
 use crate::quat::Quat;
-use crate::util::{err, f32s, finite, mat4, set, vec3, xyz};
+use crate::util::{err, f32s, finite, mat4, num, set, vec3, xyz};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS_POLAR: &'static str = r#"
@@ -46,7 +46,11 @@ impl Trs {
     #[wasm_bindgen(js_name = fromParts)]
     pub fn from_parts(translation: &[f32], rotation: &Quat, scale: &[f32]) -> Result<Trs, JsError> {
         const F: &str = "Trs.fromParts";
-        Ok(Trs(trs::Trs::new(vec3(F, "translation", translation)?, rotation.0, vec3(F, "scale", scale)?)))
+        Ok(Trs(trs::Trs::new(
+            vec3(F, "translation", translation)?,
+            rotation.0,
+            vec3(F, "scale", scale)?,
+        )))
     }
 
     /// Decomposes an affine column-major matrix (`Float32Array(16)`) into translation,
@@ -59,7 +63,9 @@ impl Trs {
     #[wasm_bindgen(js_name = fromMat4)]
     pub fn from_mat4(m: &[f32]) -> Result<Trs, JsError> {
         const F: &str = "Trs.fromMat4";
-        trs::Trs::from_mat4(&mat4(F, "m", m)?).map(Trs).map_err(err(F))
+        trs::Trs::from_mat4(&mat4(F, "m", m)?)
+            .map(Trs)
+            .map_err(err(F))
     }
 
     /// The translation as a new `Float32Array(3)`.
@@ -96,7 +102,9 @@ impl Trs {
     #[wasm_bindgen(js_name = setRotation)]
     pub fn set_rotation(&mut self, rotation: &Quat) -> Result<(), JsError> {
         if !rotation.0.is_finite() {
-            return Err(err("Trs.setRotation")(nodrift::Error::NonFinite { arg: "rotation" }));
+            return Err(err("Trs.setRotation")(nodrift::Error::NonFinite {
+                arg: "rotation",
+            }));
         }
         self.0.set_rotation(rotation.0);
         Ok(())
@@ -164,7 +172,12 @@ impl Trs {
     ///
     /// @throws {Error} for a non-finite vector.
     #[wasm_bindgen(js_name = transformVector)]
-    pub fn transform_vector(&self, x: f32, y: f32, z: f32) -> Result<js_sys::Float32Array, JsError> {
+    pub fn transform_vector(
+        &self,
+        x: f32,
+        y: f32,
+        z: f32,
+    ) -> Result<js_sys::Float32Array, JsError> {
         let v = xyz("Trs.transformVector", "vector", x, y, z)?;
         Ok(f32s(&self.0.transform_vector(v).to_array()))
     }
@@ -187,10 +200,12 @@ impl Trs {
     /// `"Trs(t: [x, y, z], r: [x, y, z, w], s: [x, y, z])"`.
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
-        let (t, r, s) = (self.0.translation, self.0.rotation, self.0.scale);
+        let list = |v: &[f32]| v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ");
         format!(
-            "Trs(t: [{}, {}, {}], r: [{}, {}, {}, {}], s: [{}, {}, {}])",
-            t.x, t.y, t.z, r.x, r.y, r.z, r.w, s.x, s.y, s.z
+            "Trs(t: [{}], r: [{}], s: [{}])",
+            list(&self.0.translation.to_array()),
+            list(&self.0.rotation.to_array()),
+            list(&self.0.scale.to_array())
         )
     }
 }
@@ -229,7 +244,9 @@ impl IntoResult for nodrift::Result<trs::Trs> {
 #[wasm_bindgen]
 pub fn decompose(m: &[f32]) -> Result<Trs, JsError> {
     const F: &str = "decompose";
-    trs::Trs::from_mat4(&mat4(F, "m", m)?).map(Trs).map_err(err(F))
+    trs::Trs::from_mat4(&mat4(F, "m", m)?)
+        .map(Trs)
+        .map_err(err(F))
 }
 
 /// The nearest translation, rotation and scale to any non-singular affine matrix, sheared or

@@ -6,17 +6,108 @@ use wasm_bindgen::prelude::*;
 
 /// Converts a core error into a JS `Error` whose message starts with the JS function name.
 pub(crate) fn err(func: &'static str) -> impl Fn(nodrift::Error) -> JsError {
-    move |e| JsError::new(&format!("{func}: {e}"))
+    move |e| to_js(func, e)
+}
+
+/// Out of line and cold: the error paths of the ~100 exports share this code instead of
+/// each inlining its own formatting (it halves the size of the module).
+#[cold]
+#[inline(never)]
+fn to_js(func: &str, e: nodrift::Error) -> JsError {
+    fail(func, &message(&e))
+}
+
+/// The `Display` text of a core error, with its numbers formatted by JS.
+///
+/// Rust's float formatting (`{:e}` in the core's messages) would add about 10 KiB gzip to the
+/// module, so the bindings format the message themselves; `tests/web.rs` checks that the
+/// text matches the core's `Display` for every variant.
+pub(crate) fn message(e: &nodrift::Error) -> String {
+    use nodrift::Error as E;
+    match e {
+        E::NonFinite { arg } => format!("`{arg}` contains NaN or infinity"),
+        E::ZeroLength { arg } => format!("`{arg}` has zero length, no direction"),
+        E::UnknownEulerOrder { given } => format!(
+            "unknown Euler order {given:?}: expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ, optionally with the suffix \"-ext\" for extrinsic"
+        ),
+        E::SingularMatrix { determinant } => format!(
+            "matrix is singular (determinant of the 3x3 part is {}): it has no rotation and scale",
+            sci(*determinant)
+        ),
+        E::Reflection { determinant } => format!(
+            "matrix is a reflection (determinant {} < 0): no rotation equals it; decompose it into a transform with a negative scale instead",
+            sci(*determinant)
+        ),
+        E::ProjectiveMatrix => {
+            "matrix is projective (bottom row is not 0 0 0 1): it is not a translation, rotation and scale".into()
+        }
+        E::ShearedMatrix { shear } => format!(
+            "matrix has shear (largest |cos| between axes is {}): it is not a translation, rotation and scale; use decompose_polar for the nearest one",
+            sci(*shear)
+        ),
+        E::OutOfRange { arg, expected } => format!("`{arg}` is out of range: expected {expected}"),
+        E::WrongLength { arg, expected, given } => format!("`{arg}` has length {given}, expected {expected}"),
+    }
 }
 
 /// A JS `Error` with `func: message`.
+#[cold]
+#[inline(never)]
 pub(crate) fn fail(func: &str, message: &str) -> JsError {
-    JsError::new(&format!("{func}: {message}"))
+    let mut m = String::with_capacity(func.len() + 2 + message.len());
+    m.push_str(func);
+    m.push_str(": ");
+    m.push_str(message);
+    JsError::new(&m)
+}
+
+/// `x` as JS prints it (`String(x)`): the shortest decimal that reads back as the same `f64`.
+pub(crate) fn num_f64(x: f64) -> String {
+    js_sys::Number::from(x)
+        .to_string_with_radix(10)
+        .map_or_else(|_| String::new(), String::from)
+}
+
+/// `x` in the shortest decimal that reads back as the same `f32` (`"0.1"`, `"1e-7"`), by JS.
+pub(crate) fn num(x: f32) -> String {
+    shortest(x, |n, d| n.to_precision(d + 1))
+}
+
+/// `x` in scientific notation with the fewest digits that read back as the same `f32`
+/// (`"1.5e-7"`, `"0e0"`), the format of Rust's `{:e}`, by JS.
+pub(crate) fn sci(x: f32) -> String {
+    shortest(x, |n, d| n.to_exponential(d))
+        .replace("e+", "e")
+        .replace(".e", "e")
+}
+
+fn shortest(
+    x: f32,
+    f: impl Fn(&js_sys::Number, u8) -> Result<js_sys::JsString, JsValue>,
+) -> String {
+    let n = js_sys::Number::from(f64::from(x));
+    if x.is_finite() {
+        for digits in 0..9 {
+            if let Ok(s) = f(&n, digits) {
+                let s = String::from(s);
+                #[allow(clippy::cast_possible_truncation)]
+                if js_sys::Number::parse_float(&s) as f32 == x {
+                    return s;
+                }
+            }
+        }
+    }
+    num_f64(f64::from(x))
 }
 
 /// `v`, or an error naming `arg` when it is NaN or infinite.
+#[inline]
 pub(crate) fn finite(func: &'static str, arg: &'static str, v: f32) -> Result<f32, JsError> {
-    if v.is_finite() { Ok(v) } else { Err(err(func)(nodrift::Error::NonFinite { arg })) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(err(func)(nodrift::Error::NonFinite { arg }))
+    }
 }
 
 /// Checks that `slice` has `n` floats, all finite.
@@ -27,7 +118,11 @@ fn floats<'a>(
     n: usize,
 ) -> Result<&'a [f32], JsError> {
     if slice.len() != n {
-        return Err(err(func)(nodrift::Error::WrongLength { arg, expected: n, given: slice.len() }));
+        return Err(err(func)(nodrift::Error::WrongLength {
+            arg,
+            expected: n,
+            given: slice.len(),
+        }));
     }
     if slice.iter().any(|v| !v.is_finite()) {
         return Err(err(func)(nodrift::Error::NonFinite { arg }));
@@ -42,9 +137,19 @@ pub(crate) fn vec3(func: &'static str, arg: &'static str, s: &[f32]) -> Result<V
 }
 
 /// A finite vector from three numbers.
-pub(crate) fn xyz(func: &'static str, arg: &'static str, x: f32, y: f32, z: f32) -> Result<Vec3, JsError> {
+pub(crate) fn xyz(
+    func: &'static str,
+    arg: &'static str,
+    x: f32,
+    y: f32,
+    z: f32,
+) -> Result<Vec3, JsError> {
     let v = Vec3::new(x, y, z);
-    if v.is_finite() { Ok(v) } else { Err(err(func)(nodrift::Error::NonFinite { arg })) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(err(func)(nodrift::Error::NonFinite { arg }))
+    }
 }
 
 /// A finite quaternion from an array of 4.
@@ -81,8 +186,50 @@ pub(crate) fn count(func: &'static str, arg: &str, v: f64, max: f64) -> Result<u
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         Ok(v as u64)
     } else {
-        Err(fail(func, &format!("`{arg}` must be an integer from 0 to {max}, got {v}")))
+        Err(fail(
+            func,
+            &format!(
+                "`{arg}` must be an integer from 0 to {}, got {}",
+                num_f64(max),
+                num_f64(v)
+            ),
+        ))
     }
+}
+
+/// Runs a batch kernel into the JS `Float32Array` `out`: the kernel writes a wasm-side buffer
+/// of `out.length` floats, which is copied into `out` when it succeeds (so `out` is unchanged
+/// on error, and is never copied in: it is output only).
+pub(crate) fn with_out(
+    func: &'static str,
+    out: &JsValue,
+    kernel: impl FnOnce(&mut [f32]) -> nodrift::Result<()>,
+) -> Result<(), JsError> {
+    let Some(out) = out.dyn_ref::<js_sys::Float32Array>() else {
+        return Err(fail(func, "`out` must be a Float32Array"));
+    };
+    let mut buf = vec![0.0; out.length() as usize];
+    kernel(&mut buf).map_err(err(func))?;
+    out.copy_from(&buf);
+    Ok(())
+}
+
+/// Reads the `Float32Array(16)` matrix `m`, lets `f` change it, and writes it back.
+pub(crate) fn mat4_in_place(
+    func: &'static str,
+    m: &JsValue,
+    f: impl FnOnce(&mut Mat4) -> nodrift::Result<()>,
+) -> Result<(), JsError> {
+    let Some(arr) = m.dyn_ref::<js_sys::Float32Array>() else {
+        return Err(fail(
+            func,
+            "`m` must be a Float32Array(16) (it is changed in place)",
+        ));
+    };
+    let mut mat = mat4(func, "m", &arr.to_vec())?;
+    f(&mut mat).map_err(err(func))?;
+    arr.copy_from(&mat.to_cols_array());
+    Ok(())
 }
 
 /// Sets `key` on a JS object (an own data property of a fresh plain object cannot fail).

@@ -45,23 +45,31 @@ fn main() {
         .map(|t| Affine3A::from_scale_rotation_translation(t.scale, t.rotation, t.translation))
         .collect();
 
-    let trs_ns = median_ns(|| {
-        for t in &trs {
-            black_box(black_box(t).inverse_matrix());
-        }
-    });
-    let mat_ns = median_ns(|| {
-        for m in &mats {
-            black_box(black_box(m).inverse());
-        }
-    });
-    let aff_ns = median_ns(|| {
-        for a in &affines {
-            black_box(black_box(a).inverse());
-        }
+    // Interleaved, so that a busy machine slows all three alike.
+    let mut samples = [Vec::new(), Vec::new(), Vec::new()];
+    for _ in 0..RUNS {
+        samples[0].push(ns_per_item(|| {
+            for t in &trs {
+                black_box(black_box(t).inverse_matrix());
+            }
+        }));
+        samples[1].push(ns_per_item(|| {
+            for m in &mats {
+                black_box(black_box(m).inverse());
+            }
+        }));
+        samples[2].push(ns_per_item(|| {
+            for a in &affines {
+                black_box(black_box(a).inverse());
+            }
+        }));
+    }
+    let [trs_ns, mat_ns, aff_ns] = samples.map(|mut v| {
+        v.sort_by(f64::total_cmp);
+        v[RUNS / 2]
     });
 
-    // The three agree: compare on one transform.
+    // The closed form agrees with the general inverse.
     let worst = trs
         .iter()
         .zip(&mats)
@@ -82,18 +90,12 @@ fn main() {
     println!("  results differing by more than 1e-3: {worst}");
 }
 
-/// The median over [`RUNS`] runs of the time per item, in nanoseconds.
-fn median_ns(mut f: impl FnMut()) -> f64 {
+/// One run: [`REPEATS`] passes over the set, in nanoseconds per item.
+fn ns_per_item(mut f: impl FnMut()) -> f64 {
     f(); // warm up caches
-    let mut times: Vec<f64> = (0..RUNS)
-        .map(|_| {
-            let start = Instant::now();
-            for _ in 0..REPEATS {
-                f();
-            }
-            start.elapsed().as_secs_f64() * 1e9 / (REPEATS * COUNT) as f64
-        })
-        .collect();
-    times.sort_by(f64::total_cmp);
-    times[RUNS / 2]
+    let start = Instant::now();
+    for _ in 0..REPEATS {
+        f();
+    }
+    start.elapsed().as_secs_f64() * 1e9 / (REPEATS * COUNT) as f64
 }

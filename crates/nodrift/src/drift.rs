@@ -18,10 +18,17 @@
 //! error reaches each of [`RATES`], and that time at 60 Hz), and a series for plotting,
 //! downsampled to a fixed number of points per decade of frames (the maximum of each bucket).
 //!
-//! The simulator is deterministic: the rotations are made in `f64` and rounded once, and the
-//! matrices are updated with scalar `f32` arithmetic only, so a run gives the same numbers
-//! natively and in wasm. It runs incrementally: call [`Simulator::step`] with a chunk of frames
-//! per UI frame.
+//! Why the naive path drifts *linearly*, as in the seed, rather than as a random walk: the
+//! engine-made `f32` quaternion is off unit length by the same tiny amount every frame (see
+//! [`RotationSource`]), the rebuilt 3x3 is scaled by that amount, and the naive path reads it
+//! back as scale and keeps it. A steady bias of about 6e-8 per frame adds up to the seed's
+//! 1e-3 after about 17 000 frames.
+//!
+//! The simulator is deterministic across platforms: `sin` and `cos` are computed in `f64` and
+//! rounded, and everything else is IEEE `f32` arithmetic in a fixed order (no libm, no SIMD
+//! reductions), so a run gives the same numbers natively and in wasm (a test checks the exact
+//! frames of the table in both). It runs incrementally: call [`Simulator::step`] with a chunk
+//! of frames per UI frame.
 //!
 //! ```
 //! use nodrift::drift::{Params, Simulator, Strategy};
@@ -67,8 +74,13 @@ pub enum Strategy {
 
 impl Strategy {
     /// All strategies, in the order of the seed.
-    pub const ALL: [Self; 5] =
-        [Self::Naive, Self::RotationAndScale, Self::QuantizedScale, Self::GramSchmidt, Self::Trs];
+    pub const ALL: [Self; 5] = [
+        Self::Naive,
+        Self::RotationAndScale,
+        Self::QuantizedScale,
+        Self::GramSchmidt,
+        Self::Trs,
+    ];
 
     /// The strategy's name, as in the JSON output: `"naive"`, `"rotation_and_scale"`,
     /// `"quantized_scale"`, `"gram_schmidt"` or `"trs"`.
@@ -96,10 +108,13 @@ impl FromStr for Strategy {
 
     /// Parses a [`Strategy::name`].
     fn from_str(s: &str) -> Result<Self> {
-        Self::ALL.into_iter().find(|st| st.name() == s).ok_or(Error::OutOfRange {
-            arg: "strategy",
-            expected: "one of naive, rotation_and_scale, quantized_scale, gram_schmidt, trs",
-        })
+        Self::ALL
+            .into_iter()
+            .find(|st| st.name() == s)
+            .ok_or(Error::OutOfRange {
+                arg: "strategy",
+                expected: "one of naive, rotation_and_scale, quantized_scale, gram_schmidt, trs",
+            })
     }
 }
 
@@ -260,21 +275,34 @@ impl Simulator {
             return Err(Error::NonFinite { arg: "scale" });
         }
         if params.scale.cmpeq(Vec3::ZERO).any() {
-            return Err(Error::OutOfRange { arg: "scale", expected: "nonzero components" });
+            return Err(Error::OutOfRange {
+                arg: "scale",
+                expected: "nonzero components",
+            });
         }
         if !params.angle_per_frame.is_finite() {
-            return Err(Error::NonFinite { arg: "angle_per_frame" });
+            return Err(Error::NonFinite {
+                arg: "angle_per_frame",
+            });
         }
         if !params.axis.is_finite() {
             return Err(Error::NonFinite { arg: "axis" });
         }
-        matrix::check_grid(params.quantize_grid)
-            .map_err(|_| Error::OutOfRange { arg: "quantize_grid", expected: "a finite number > 0" })?;
+        matrix::check_grid(params.quantize_grid).map_err(|_| Error::OutOfRange {
+            arg: "quantize_grid",
+            expected: "a finite number > 0",
+        })?;
         if params.mantissa_bits.is_some_and(|b| !(1..=23).contains(&b)) {
-            return Err(Error::OutOfRange { arg: "mantissa_bits", expected: "1 to 23" });
+            return Err(Error::OutOfRange {
+                arg: "mantissa_bits",
+                expected: "1 to 23",
+            });
         }
         if !(1..=1000).contains(&params.series_points_per_decade) {
-            return Err(Error::OutOfRange { arg: "series_points_per_decade", expected: "1 to 1000" });
+            return Err(Error::OutOfRange {
+                arg: "series_points_per_decade",
+                expected: "1 to 1000",
+            });
         }
         let a = [params.axis.x, params.axis.y, params.axis.z].map(f64::from);
         let len = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
@@ -317,7 +345,10 @@ impl Simulator {
             results: [
                 result(Strategy::Naive, abs),
                 result(Strategy::RotationAndScale, s0),
-                result(Strategy::QuantizedScale, matrix::quantize_unchecked(abs, params.quantize_grid)),
+                result(
+                    Strategy::QuantizedScale,
+                    matrix::quantize_unchecked(abs, params.quantize_grid),
+                ),
                 result(Strategy::GramSchmidt, abs),
                 result(Strategy::Trs, s0),
             ],
@@ -352,8 +383,9 @@ impl Simulator {
         &self.results[strategy as usize]
     }
 
-    /// Runs `frames` more frames. About 10^7 frames per second for all five strategies
-    /// together in a release build; pick chunks to fit a UI frame.
+    /// Runs `frames` more frames. A few million frames per second for all five strategies
+    /// together in a release build (3 to 5 million on a 2-core laptop-class machine), and
+    /// tens of times slower in a debug build; pick chunks to fit a UI frame.
     pub fn step(&mut self, frames: u64) {
         for _ in 0..frames {
             self.frame();
@@ -368,7 +400,9 @@ impl Simulator {
         let q = match self.params.source {
             RotationSource::FreshFromAngle => quat_f32(self.axis, angle()),
             RotationSource::FreshFromAngleF64 => quat_f64(self.axis_f64, angle()),
-            RotationSource::IncrementalProduct => normalize_scalar(mul_scalar(self.rotation, self.step_quat)),
+            RotationSource::IncrementalProduct => {
+                normalize_scalar(mul_scalar(self.rotation, self.step_quat))
+            }
         };
         self.rotation = q;
         let bits = self.params.mantissa_bits;
@@ -402,10 +436,16 @@ impl Simulator {
 
         if n > self.bucket_end {
             self.bucket_index += 1;
-            let next = 10f64.powf(f64::from(self.bucket_index) / f64::from(self.params.series_points_per_decade));
+            let next = 10f64.powf(
+                f64::from(self.bucket_index) / f64::from(self.params.series_points_per_decade),
+            );
             self.bucket_end = (next.round() as u64).max(n);
             for r in &mut self.results {
-                r.series.push(SeriesPoint { frame: n, scale_error: 0.0, orthogonality_error: 0.0 });
+                r.series.push(SeriesPoint {
+                    frame: n,
+                    scale_error: 0.0,
+                    orthogonality_error: 0.0,
+                });
             }
         }
         for r in &mut self.results {
@@ -419,7 +459,11 @@ impl StrategyResult {
     fn measure(&mut self, n: u64) {
         let m = Mat3::from_mat4(self.matrix);
         let err = rel_error(self.scale, self.initial_scale);
-        let lengths = Vec3::new(length_f64(m.x_axis), length_f64(m.y_axis), length_f64(m.z_axis));
+        let lengths = Vec3::new(
+            length_f64(m.x_axis),
+            length_f64(m.y_axis),
+            length_f64(m.z_axis),
+        );
         let matrix_err = rel_error(lengths, self.initial_scale);
         let ortho = matrix::orthogonality_error_f64(&m);
         self.scale_error = err;
@@ -469,7 +513,12 @@ fn quat_f32(axis: Vec3, angle: f64) -> Quat {
 #[inline]
 fn quat_f64(axis: [f64; 3], angle: f64) -> Quat {
     let (s, c) = (0.5 * angle).sin_cos();
-    Quat::from_xyzw((axis[0] * s) as f32, (axis[1] * s) as f32, (axis[2] * s) as f32, c as f32)
+    Quat::from_xyzw(
+        (axis[0] * s) as f32,
+        (axis[1] * s) as f32,
+        (axis[2] * s) as f32,
+        c as f32,
+    )
 }
 
 /// The Hamilton product `a * b` in scalar `f32`, in a fixed order (SIMD backends may differ).
@@ -492,7 +541,9 @@ fn normalize_scalar(q: Quat) -> Quat {
 /// Rounds the upper 3x3 to `bits` mantissa bits, for [`Params::mantissa_bits`].
 #[inline]
 fn round_mantissa(m: &mut Mat4, bits: Option<u32>) {
-    let Some(bits) = bits.filter(|b| *b < 23) else { return };
+    let Some(bits) = bits.filter(|b| *b < 23) else {
+        return;
+    };
     let shift = 23 - bits;
     let round = |x: f32| {
         if !x.is_finite() {

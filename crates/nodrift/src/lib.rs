@@ -20,7 +20,7 @@
 //! let q = nodrift::euler::from_euler(order, 0.3, 1.2, -0.4);
 //! let [yaw, pitch, roll] = nodrift::euler::to_euler(order, q)?;
 //! assert!((yaw - 0.3).abs() < 1e-6 && (pitch - 1.2).abs() < 1e-6 && (roll + 0.4).abs() < 1e-6);
-//! let v = quat::rotate_vec3(q, Vec3::X);
+//! let v = quat::rotate_vec3(q, Vec3::X)?;
 //! assert!((v.length() - 1.0).abs() < 1e-6);
 //! # Ok::<(), nodrift::Error>(())
 //! ```
@@ -32,5 +32,13 @@ pub mod error;
 pub mod euler;
 pub mod interp;
 pub mod quat;
+pub mod trs;
+pub mod matrix;
+pub mod drift;
 
 pub use error::{Error, Result};
+
+/// The README's Rust example, compiled and run by `cargo test` so that it stays true.
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

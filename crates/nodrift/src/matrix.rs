@@ -65,7 +65,11 @@ pub fn orthogonality_error(m: &Mat4) -> f32 {
 #[must_use]
 pub(crate) fn orthogonality_error_f64(m: &Mat3) -> f64 {
     let c = [to_f64(m.x_axis), to_f64(m.y_axis), to_f64(m.z_axis)];
-    let len = [dot(c[0], c[0]).sqrt(), dot(c[1], c[1]).sqrt(), dot(c[2], c[2]).sqrt()];
+    let len = [
+        dot(c[0], c[0]).sqrt(),
+        dot(c[1], c[1]).sqrt(),
+        dot(c[2], c[2]).sqrt(),
+    ];
     if len.iter().any(|l| l.is_nan()) {
         return f64::NAN;
     }
@@ -151,7 +155,10 @@ pub(crate) fn check_grid(grid: f32) -> Result<()> {
     if grid.is_finite() && grid > 0.0 {
         Ok(())
     } else {
-        Err(Error::OutOfRange { arg: "grid", expected: "a finite number > 0" })
+        Err(Error::OutOfRange {
+            arg: "grid",
+            expected: "a finite number > 0",
+        })
     }
 }
 
@@ -236,8 +243,14 @@ pub fn orthonormalize_gram_schmidt(m: &mut Mat4) -> Result<()> {
         return Err(Error::NonFinite { arg: "m" });
     }
     let c = [to_f64(m3.x_axis), to_f64(m3.y_axis), to_f64(m3.z_axis)];
-    let len = [dot(c[0], c[0]).sqrt(), dot(c[1], c[1]).sqrt(), dot(c[2], c[2]).sqrt()];
-    let singular = || Error::SingularMatrix { determinant: m3.determinant() };
+    let len = [
+        dot(c[0], c[0]).sqrt(),
+        dot(c[1], c[1]).sqrt(),
+        dot(c[2], c[2]).sqrt(),
+    ];
+    let singular = || Error::SingularMatrix {
+        determinant: m3.determinant(),
+    };
     // A projection residual this small relative to the column is rounding noise, not a direction.
     const DEPENDENT: f64 = 1e-6;
     let mut u = [[0.0; 3]; 3];

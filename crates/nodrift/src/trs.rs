@@ -18,7 +18,7 @@
 
 use core::cmp::Ordering;
 
-use glam::{Mat3, Mat4, Quat, Vec3, Vec4};
+use glam::{Mat4, Quat, Vec3, Vec4, Vec4Swizzles};
 
 use crate::error::{Error, Result};
 
@@ -98,14 +98,22 @@ impl Trs {
     #[inline]
     #[must_use]
     pub const fn new(translation: Vec3, rotation: Quat, scale: Vec3) -> Self {
-        Self { translation, rotation, scale }
+        Self {
+            translation,
+            rotation,
+            scale,
+        }
     }
 
     /// A transform from its parts, in the argument order of glam's
     /// `Mat4::from_scale_rotation_translation`.
     #[inline]
     #[must_use]
-    pub const fn from_scale_rotation_translation(scale: Vec3, rotation: Quat, translation: Vec3) -> Self {
+    pub const fn from_scale_rotation_translation(
+        scale: Vec3,
+        rotation: Quat,
+        translation: Vec3,
+    ) -> Self {
         Self::new(translation, rotation, scale)
     }
 
@@ -194,11 +202,28 @@ impl Trs {
     #[inline]
     #[must_use]
     pub fn inverse_matrix(&self) -> Mat4 {
-        let rt = Mat3::from_quat(self.rotation).transpose();
-        let inv_s = self.scale.recip();
-        let m = Mat3::from_cols(rt.x_axis * inv_s, rt.y_axis * inv_s, rt.z_axis * inv_s);
-        let t = -(m * self.translation);
-        Mat4::from_cols(m.x_axis.extend(0.0), m.y_axis.extend(0.0), m.z_axis.extend(0.0), t.extend(1.0))
+        // The rows of R are the columns of R^T; dividing them by the scale gives S^-1 R^T.
+        // Each row of the quaternion's matrix is a unit axis plus two products of a doubled
+        // component with a signed swizzle of q, which maps onto 4-wide SIMD without any
+        // scalar shuffling; one division serves all three axes.
+        let q = Vec4::from(self.rotation);
+        let q2 = q + q;
+        let (x2, y2, z2) = (Vec4::splat(q2.x), Vec4::splat(q2.y), Vec4::splat(q2.z));
+        let (a, b, c) = (q.yxww(), q.zwxx(), q.wzyy());
+        let row0 = Vec4::X
+            + a * (y2 * Vec4::new(-1.0, 1.0, 1.0, 0.0))
+            + b * (z2 * Vec4::new(-1.0, -1.0, 1.0, 0.0));
+        let row1 = Vec4::Y
+            + a * (x2 * Vec4::new(1.0, -1.0, -1.0, 0.0))
+            + c * (z2 * Vec4::new(1.0, -1.0, 1.0, 0.0));
+        let row2 = Vec4::Z
+            + b * (x2 * Vec4::new(1.0, 1.0, -1.0, 0.0))
+            + c * (y2 * Vec4::new(-1.0, 1.0, -1.0, 0.0));
+        let inv_s = Vec4::ONE / self.scale.extend(1.0);
+        let (c0, c1, c2) = (row0 * inv_s, row1 * inv_s, row2 * inv_s);
+        let t = self.translation;
+        let w_axis = Vec4::W - (c0 * t.x + c1 * t.y + c2 * t.z);
+        Mat4::from_cols(c0, c1, c2, w_axis)
     }
 
     /// The inverse as a `Trs`, when it is one.
@@ -230,12 +255,18 @@ impl Trs {
         }
         let s = self.scale;
         if s.cmpeq(Vec3::ZERO).any() {
-            return Err(Error::SingularMatrix { determinant: s.x * s.y * s.z });
+            return Err(Error::SingularMatrix {
+                determinant: s.x * s.y * s.z,
+            });
         }
         if s.x == s.y && s.y == s.z {
             let r = self.rotation.conjugate();
             let inv_s = 1.0 / s.x;
-            return Ok(Self::new(-(r * self.translation) * inv_s, r, Vec3::splat(inv_s)));
+            return Ok(Self::new(
+                -(r * self.translation) * inv_s,
+                r,
+                Vec3::splat(inv_s),
+            ));
         }
         if is_identity(self.rotation) {
             let inv_s = s.recip();
@@ -324,6 +355,7 @@ impl Trs {
     /// - [`Error::ShearedMatrix`] if the columns are not orthogonal: the largest |cos| between
     ///   two of them exceeds `shear_tolerance`. It carries that |cos|; [`decompose_polar`] gives
     ///   the nearest TRS instead.
+    /// - [`Error::OutOfRange`] if a column is longer than `f32::MAX`, so the scale would be infinite.
     ///
     /// ```
     /// use nodrift::glam::{Mat4, Quat, Vec3};
@@ -339,16 +371,27 @@ impl Trs {
         let (len, det) = check_regular(&a)?;
         let shear = shear_of(&a, len);
         // Written so that a NaN tolerance accepts nothing.
-        if !matches!(shear.partial_cmp(&f64::from(shear_tolerance)), Some(Ordering::Less | Ordering::Equal)) {
-            return Err(Error::ShearedMatrix { shear: shear as f32 });
+        if !matches!(
+            shear.partial_cmp(&f64::from(shear_tolerance)),
+            Some(Ordering::Less | Ordering::Equal)
+        ) {
+            return Err(Error::ShearedMatrix {
+                shear: shear as f32,
+            });
         }
         let sign = if det < 0.0 { -1.0 } else { 1.0 };
-        let n = [scale3(a[0], sign / len[0]), scale3(a[1], 1.0 / len[1]), scale3(a[2], 1.0 / len[2])];
-        let r = nearest_orthogonal(n).ok_or(Error::SingularMatrix { determinant: det as f32 })?;
+        let n = [
+            scale3(a[0], sign / len[0]),
+            scale3(a[1], 1.0 / len[1]),
+            scale3(a[2], 1.0 / len[2]),
+        ];
+        let r = nearest_orthogonal(n).ok_or(Error::SingularMatrix {
+            determinant: det as f32,
+        })?;
         Ok(Self::new(
             m.w_axis.truncate(),
             quat_from_rotation(&r),
-            Vec3::new((sign * len[0]) as f32, len[1] as f32, len[2] as f32),
+            to_f32_scale([sign * len[0], len[1], len[2]])?,
         ))
     }
 }
@@ -364,8 +407,8 @@ impl Trs {
 ///
 /// # Errors
 ///
-/// [`Error::NonFinite`], [`Error::ProjectiveMatrix`] and [`Error::SingularMatrix`] as for
-/// [`Trs::from_mat4`]; shear is not an error here.
+/// [`Error::NonFinite`], [`Error::ProjectiveMatrix`], [`Error::SingularMatrix`] and
+/// [`Error::OutOfRange`] as for [`Trs::from_mat4`]; shear is not an error here.
 ///
 /// ```
 /// use nodrift::glam::{Mat4, Vec4};
@@ -378,7 +421,9 @@ impl Trs {
 pub fn decompose_polar(m: &Mat4) -> Result<Polar> {
     let a = affine_3x3(m)?;
     let (_, det) = check_regular(&a)?;
-    let mut q = nearest_orthogonal(a).ok_or(Error::SingularMatrix { determinant: det as f32 })?;
+    let mut q = nearest_orthogonal(a).ok_or(Error::SingularMatrix {
+        determinant: det as f32,
+    })?;
     if det < 0.0 {
         q[0] = scale3(q[0], -1.0);
     }
@@ -392,7 +437,7 @@ pub fn decompose_polar(m: &Mat4) -> Result<Polar> {
     Ok(Polar {
         translation: m.w_axis.truncate(),
         rotation: quat_from_rotation(&q),
-        scale: Vec3::new(s[0] as f32, s[1] as f32, s[2] as f32),
+        scale: to_f32_scale(s)?,
         residual: residual.sqrt() as f32,
     })
 }
@@ -422,9 +467,24 @@ fn check_regular(a: &M3) -> Result<([f64; 3], f64)> {
     let len = a.map(|c| dot3(c, c).sqrt());
     let det = det3(a);
     if det.abs() <= SINGULAR_RATIO * len[0] * len[1] * len[2] {
-        return Err(Error::SingularMatrix { determinant: det as f32 });
+        return Err(Error::SingularMatrix {
+            determinant: det as f32,
+        });
     }
     Ok((len, det))
+}
+
+/// The scale in `f32`, or an error if it does not fit (columns of length above `f32::MAX`).
+fn to_f32_scale(s: [f64; 3]) -> Result<Vec3> {
+    let v = Vec3::new(s[0] as f32, s[1] as f32, s[2] as f32);
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::OutOfRange {
+            arg: "m",
+            expected: "columns no longer than f32::MAX",
+        })
+    }
 }
 
 /// The largest |cos| between two columns.
@@ -441,8 +501,14 @@ fn nearest_orthogonal(a: M3) -> Option<M3> {
         let inv_t = inverse_transpose(&x)?;
         let diff_so_far = frobenius(&sub33(&x, &inv_t));
         // Scaling speeds up the first steps; near convergence it only adds rounding.
-        let g = if diff_so_far > 1e-3 { (frobenius(&inv_t) / frobenius(&x)).sqrt() } else { 1.0 };
-        let next: M3 = core::array::from_fn(|j| core::array::from_fn(|i| 0.5 * (g * x[j][i] + inv_t[j][i] / g)));
+        let g = if diff_so_far > 1e-3 {
+            (frobenius(&inv_t) / frobenius(&x)).sqrt()
+        } else {
+            1.0
+        };
+        let next: M3 = core::array::from_fn(|j| {
+            core::array::from_fn(|i| 0.5 * (g * x[j][i] + inv_t[j][i] / g))
+        });
         let step = frobenius(&sub33(&next, &x));
         x = next;
         if step <= 1e-14 {
@@ -466,16 +532,36 @@ fn quat_from_rotation(r: &M3) -> Quat {
     let trace = m00 + m11 + m22;
     let q = if trace > m00.max(m11).max(m22) {
         let s = 2.0 * (1.0 + trace).sqrt();
-        [(e(2, 1) - e(1, 2)) / s, (e(0, 2) - e(2, 0)) / s, (e(1, 0) - e(0, 1)) / s, 0.25 * s]
+        [
+            (e(2, 1) - e(1, 2)) / s,
+            (e(0, 2) - e(2, 0)) / s,
+            (e(1, 0) - e(0, 1)) / s,
+            0.25 * s,
+        ]
     } else if m00 >= m11 && m00 >= m22 {
         let s = 2.0 * (1.0 + m00 - m11 - m22).sqrt();
-        [0.25 * s, (e(0, 1) + e(1, 0)) / s, (e(0, 2) + e(2, 0)) / s, (e(2, 1) - e(1, 2)) / s]
+        [
+            0.25 * s,
+            (e(0, 1) + e(1, 0)) / s,
+            (e(0, 2) + e(2, 0)) / s,
+            (e(2, 1) - e(1, 2)) / s,
+        ]
     } else if m11 >= m22 {
         let s = 2.0 * (1.0 + m11 - m00 - m22).sqrt();
-        [(e(0, 1) + e(1, 0)) / s, 0.25 * s, (e(1, 2) + e(2, 1)) / s, (e(0, 2) - e(2, 0)) / s]
+        [
+            (e(0, 1) + e(1, 0)) / s,
+            0.25 * s,
+            (e(1, 2) + e(2, 1)) / s,
+            (e(0, 2) - e(2, 0)) / s,
+        ]
     } else {
         let s = 2.0 * (1.0 + m22 - m00 - m11).sqrt();
-        [(e(0, 2) + e(2, 0)) / s, (e(1, 2) + e(2, 1)) / s, 0.25 * s, (e(1, 0) - e(0, 1)) / s]
+        [
+            (e(0, 2) + e(2, 0)) / s,
+            (e(1, 2) + e(2, 1)) / s,
+            0.25 * s,
+            (e(1, 0) - e(0, 1)) / s,
+        ]
     };
     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     let sign = if q[3] < 0.0 { -1.0 } else { 1.0 };
@@ -490,7 +576,11 @@ fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 #[inline]
 fn cross3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 #[inline]

@@ -10,7 +10,7 @@ use crate::app::Frame;
 use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params as HashParams};
 use crate::view3d::{Orbit, caption, viewport};
-use crate::views::{rgba, sci};
+use crate::views::sci;
 
 /// The seed's own table: rate, frame, time at 60 Hz as printed.
 pub const SEED_TABLE: [(f64, u64, &str); 10] = [
@@ -184,6 +184,7 @@ impl DriftView {
             "source",
             match self.params.source {
                 RotationSource::FreshFromAngle => "fresh",
+                RotationSource::FreshFromAngleF64 => "fresh64",
                 RotationSource::IncrementalProduct => "incremental",
             },
         );
@@ -212,6 +213,7 @@ impl DriftView {
         }
         match p.raw("source") {
             Some("fresh") => self.params.source = RotationSource::FreshFromAngle,
+            Some("fresh64") => self.params.source = RotationSource::FreshFromAngleF64,
             Some("incremental") => self.params.source = RotationSource::IncrementalProduct,
             _ => {}
         }
@@ -388,7 +390,12 @@ impl DriftView {
             ui.label("rotation source");
             ui.vertical(|ui| {
                 changed |= ui
-                    .radio_value(&mut self.params.source, RotationSource::FreshFromAngle, "fresh quaternion from the angle")
+                    .radio_value(&mut self.params.source, RotationSource::FreshFromAngle, "fresh f32 quaternion from the angle")
+                    .on_hover_text("As an engine makes it: Quat::from_axis_angle in f32 each frame")
+                    .changed();
+                changed |= ui
+                    .radio_value(&mut self.params.source, RotationSource::FreshFromAngleF64, "fresh quaternion made in f64")
+                    .on_hover_text("Computed in f64 and rounded once: unbiased errors, slower drift")
                     .changed();
                 changed |= ui
                     .radio_value(&mut self.params.source, RotationSource::IncrementalProduct, "incremental product q·Δq")
@@ -649,7 +656,7 @@ pub fn fmt_int(n: u64) -> String {
     let s = n.to_string();
     let mut out = String::new();
     for (i, ch) in s.chars().enumerate() {
-        if i > 0 && (s.len() - i) % 3 == 0 {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
             out.push('\u{2009}');
         }
         out.push(ch);

@@ -1,0 +1,479 @@
+//! Gimbal lock: three nested rings driven by Euler angles in any of the 24 orders, next to the
+//! same object driven by a quaternion (arcball drag), which has no singular point.
+//!
+//! Ring orientations are `nodrift::euler::from_euler` with the inner angles zeroed; the lock
+//! test is `nodrift::euler::gimbal_lock_distance` / `is_gimbal_locked`; the arcball composes
+//! with `nodrift::quat::compose` and `nodrift::interp::from_rotation_arc`.
+
+use eframe::egui;
+use nodrift::euler::{self, Axis, EulerOrder};
+use nodrift::glam::{Mat4, Quat, Vec3};
+
+use crate::app::Frame;
+use crate::render::{Scene, Shading, StaticMesh, paint_scene};
+use crate::route::{self, Params};
+use crate::view3d::{Orbit, caption, colors, viewport};
+use crate::views::{deg, order_picker, rad, rot4, rotate};
+
+/// The Gimbal view.
+pub struct GimbalView {
+    order: EulerOrder,
+    /// Slider values, degrees.
+    angles: [f32; 3],
+    ball: Quat,
+    follow: bool,
+    animate: bool,
+    phase: f32,
+    orbit: Orbit,
+    drag_from: Option<Vec3>,
+}
+
+impl Default for GimbalView {
+    fn default() -> Self {
+        let order = "ZYX".parse().unwrap_or(EulerOrder::ALL[5]);
+        let angles = [30.0, 60.0, 20.0];
+        Self {
+            order,
+            angles,
+            ball: euler::from_euler(order, rad(angles[0]), rad(angles[1]), rad(angles[2])),
+            follow: true,
+            animate: false,
+            phase: 0.0,
+            orbit: Orbit::new(Vec3::ZERO, 4.6),
+            drag_from: None,
+        }
+    }
+}
+
+fn axis_vec(a: Axis) -> Vec3 {
+    match a {
+        Axis::X => Vec3::X,
+        Axis::Y => Vec3::Y,
+        Axis::Z => Vec3::Z,
+    }
+}
+
+fn axis_name(a: Axis) -> &'static str {
+    match a {
+        Axis::X => "X",
+        Axis::Y => "Y",
+        Axis::Z => "Z",
+    }
+}
+
+fn axis_color(a: Axis) -> [f32; 4] {
+    match a {
+        Axis::X => [0.9, 0.3, 0.28, 1.0],
+        Axis::Y => [0.35, 0.8, 0.35, 1.0],
+        Axis::Z => [0.35, 0.5, 0.95, 1.0],
+    }
+}
+
+fn angle_letter(i: usize) -> &'static str {
+    ["a", "b", "c"][i]
+}
+
+/// One ring of the gimbal, outermost first.
+struct Ring {
+    /// Orientation of the ring (and everything inside it).
+    frame: Quat,
+    /// Its hinge axis in world space.
+    axis_world: Vec3,
+    /// Its axis letter.
+    axis: Axis,
+    /// Which angle turns it (0, 1, 2 = a, b, c).
+    angle: usize,
+}
+
+/// The rings for angles (radians): nested as the rotation is composed, outermost = leftmost
+/// factor of the product (`q1` for intrinsic orders, `q3` for extrinsic ones).
+fn rings(order: EulerOrder, [a, b, c]: [f32; 3]) -> [Ring; 3] {
+    let axes = order.axes();
+    let (outer, middle, inner, idx) = if order.is_extrinsic() {
+        (
+            euler::from_euler(order, 0.0, 0.0, c),
+            euler::from_euler(order, 0.0, b, c),
+            euler::from_euler(order, a, b, c),
+            [2, 1, 0],
+        )
+    } else {
+        (
+            euler::from_euler(order, a, 0.0, 0.0),
+            euler::from_euler(order, a, b, 0.0),
+            euler::from_euler(order, a, b, c),
+            [0, 1, 2],
+        )
+    };
+    let frames = [outer, middle, inner];
+    core::array::from_fn(|k| {
+        let axis = axes[idx[k]];
+        let parent = if k == 0 { Quat::IDENTITY } else { frames[k - 1] };
+        Ring { frame: frames[k], axis_world: rotate(parent, axis_vec(axis)), axis, angle: idx[k] }
+    })
+}
+
+fn mix(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+    core::array::from_fn(|i| a[i] + (b[i] - a[i]) * t)
+}
+
+impl GimbalView {
+    fn q(&self) -> Quat {
+        euler::from_euler(self.order, rad(self.angles[0]), rad(self.angles[1]), rad(self.angles[2]))
+    }
+
+    /// Numbers for the test hook.
+    #[must_use]
+    pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let q = self.q();
+        vec![
+            ("locked", f64::from(u8::from(euler::is_gimbal_locked(self.order, q)))),
+            ("lockDistance", f64::from(euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN))),
+            ("a", f64::from(self.angles[0])),
+            ("b", f64::from(self.angles[1])),
+            ("c", f64::from(self.angles[2])),
+            ("ballX", f64::from(self.ball.x)),
+            ("ballY", f64::from(self.ball.y)),
+            ("ballZ", f64::from(self.ball.z)),
+            ("ballW", f64::from(self.ball.w)),
+        ]
+    }
+
+    /// The shareable parameters.
+    #[must_use]
+    pub fn params(&self) -> Params {
+        let mut p = Params::default();
+        p.push("order", self.order);
+        p.push("angles", route::join_f32(&self.angles));
+        if !self.follow {
+            p.push("ball", route::join_f32(&self.ball.to_array()));
+        }
+        p
+    }
+
+    /// Applies shared parameters.
+    pub fn apply(&mut self, p: &Params) {
+        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
+            self.order = o;
+        }
+        if let Some(a) = p.floats::<3>("angles") {
+            self.angles = a;
+        }
+        if let Some(b) = p.floats::<4>("ball").and_then(|b| nodrift::quat::normalize(Quat::from_array(b)).ok()) {
+            self.ball = b;
+            self.follow = false;
+        } else {
+            self.follow = true;
+            self.ball = self.q();
+        }
+    }
+
+    /// Shows the view; returns whether it animates.
+    pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
+        let singular = self.order.singular_middle_angles();
+        if self.animate {
+            self.phase += f.dt * 0.5;
+            // Ease the middle angle from 0 to the singular value, hold there, come back.
+            let s = ((1.0 - (self.phase).cos()) * 0.5 * 1.25).min(1.0);
+            let target = deg(singular[1]);
+            let start = if self.order.is_proper() { 90.0 } else { 0.0 };
+            self.angles[1] = start + (target - start) * s;
+            if self.follow {
+                self.ball = self.q();
+            }
+        }
+        egui::Panel::left("gimbal_controls").default_size(330.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
+        });
+        egui::CentralPanel::no_frame().show(ui, |ui| self.scenes(ui, f));
+        self.animate
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+        ui.heading("Gimbal lock");
+        ui.label("Three rings, one per Euler angle. Each ring turns about its axis and carries the rings inside it; the plane rides in the innermost.");
+        ui.add_space(6.0);
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            ui.label("order");
+            let r = order_picker(ui, "gimbal_order", &mut self.order);
+            f.widgets.mark("gimbal:order", r.rect);
+            changed |= r.changed();
+            ui.label(
+                egui::RichText::new(if self.order.is_extrinsic() { "extrinsic: world axes" } else { "intrinsic: body axes" })
+                    .small()
+                    .weak(),
+            );
+        });
+        let axes = self.order.axes();
+        let [lo, hi] = self.order.singular_middle_angles().map(deg);
+        for (i, axis) in axes.into_iter().enumerate() {
+            let range = if i == 1 {
+                if self.order.is_proper() { 0.0..=180.0 } else { -90.0..=90.0 }
+            } else {
+                -180.0..=180.0
+            };
+            let r = ui.add(
+                egui::Slider::new(&mut self.angles[i], range)
+                    .step_by(0.5)
+                    .suffix("°")
+                    .text(format!("{} about {}", angle_letter(i), axis_name(axis))),
+            );
+            f.widgets.mark(&format!("gimbal:slider-{}", angle_letter(i)), r.rect);
+            changed |= r.changed();
+        }
+        ui.horizontal(|ui| {
+            let r = ui.button(format!("b = {hi:.0}° (lock)"));
+            f.widgets.mark("gimbal:lock", r.rect);
+            if r.clicked() {
+                self.angles[1] = hi;
+                self.animate = false;
+                changed = true;
+            }
+            if ui.button(format!("b = {lo:.0}°")).clicked() {
+                self.angles[1] = lo;
+                self.animate = false;
+                changed = true;
+            }
+            let r = ui.toggle_value(&mut self.animate, "animate b");
+            f.widgets.mark("gimbal:animate", r.rect);
+        });
+        if changed && self.follow {
+            self.ball = self.q();
+        }
+
+        ui.separator();
+        let q = self.q();
+        let dist = euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN);
+        let locked = euler::is_gimbal_locked(self.order, q);
+        let rs = rings(self.order, self.angles.map(rad));
+        let outer_inner = rs[0].axis_world.dot(rs[2].axis_world).clamp(-1.0, 1.0).acos();
+        let outer_inner = deg(outer_inner.min(core::f32::consts::PI - outer_inner));
+        ui.label(format!("distance from lock (middle angle): {:.3}°", deg(dist)));
+        ui.label(format!("angle between ring 1 and ring 3 axes: {outer_inner:.3}°"));
+        if locked {
+            egui::Frame::group(ui.style()).fill(egui::Color32::from_rgb(70, 30, 20)).show(ui, |ui| {
+                ui.colored_label(egui::Color32::from_rgb(255, 170, 80), egui::RichText::new("GIMBAL LOCK").strong());
+                let (o, i) = (&rs[0], &rs[2]);
+                // Same direction: turning either ring by +x turns the plane alike, so only the
+                // sum counts; opposite: only the difference.
+                let combo = if o.axis_world.dot(i.axis_world) > 0.0 { "a + c" } else { "a − c" };
+                ui.label(format!(
+                    "Ring 1 ({}, angle {}) and ring 3 ({}, angle {}) now turn about the same line. Moving {} or {} does the same thing; only {combo} matters. Three sliders, two degrees of freedom.",
+                    axis_name(o.axis),
+                    angle_letter(o.angle),
+                    axis_name(i.axis),
+                    angle_letter(i.angle),
+                    angle_letter(o.angle),
+                    angle_letter(i.angle),
+                ));
+                ui.label("The red arrow is the turn no small slider move can make from here: it needs a large jump of all three angles.");
+                ui.label(
+                    egui::RichText::new(format!(
+                        "nodrift::euler::is_gimbal_locked = true (middle angle within {} rad of {:.0}° or {:.0}°).",
+                        euler::GIMBAL_LOCK_THRESHOLD,
+                        lo,
+                        hi
+                    ))
+                    .small(),
+                );
+            });
+        } else if deg(dist) < 15.0 {
+            ui.colored_label(
+                egui::Color32::from_rgb(255, 200, 110),
+                "Near lock: rings 1 and 3 are almost parallel. Turning about the red direction now takes big, fast changes of a and c.",
+            );
+        } else {
+            ui.label(
+                egui::RichText::new(format!(
+                    "Move b to {hi:.0}° (or press the button) to line up rings 1 and 3."
+                ))
+                .weak(),
+            );
+        }
+
+        ui.separator();
+        ui.label(egui::RichText::new("Quaternion (right view)").strong());
+        ui.label("Drag the right view to turn the plane with an arcball: each drag composes a small rotation onto a quaternion. Every orientation is reachable in every direction; there is no singular point.");
+        changed = ui.checkbox(&mut self.follow, "follow the sliders").changed();
+        if changed && self.follow {
+            self.ball = self.q();
+        }
+        let b = self.ball;
+        ui.monospace(format!("q = [{:+.4}, {:+.4}, {:+.4}, {:+.4}]", b.x, b.y, b.z, b.w));
+        match euler::to_euler(self.order, b) {
+            Ok(e) => {
+                ui.monospace(format!(
+                    "{} angles: {:+.2}° {:+.2}° {:+.2}°",
+                    self.order,
+                    deg(e[0]),
+                    deg(e[1]),
+                    deg(e[2])
+                ));
+            }
+            Err(e) => {
+                ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+            }
+        }
+        ui.label(
+            egui::RichText::new("(its Euler readout: near lock a and c jump as you drag; the quaternion moves smoothly)").small().weak(),
+        );
+        ui.horizontal(|ui| {
+            if ui.button("sliders → quaternion").clicked() {
+                self.ball = self.q();
+            }
+            let r = ui.button("quaternion → sliders");
+            if r.clicked()
+                && let Ok(e) = euler::to_euler(self.order, self.ball)
+            {
+                self.angles = e.map(deg);
+                self.follow = false;
+            }
+        });
+    }
+
+    fn scenes(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+        let w = (ui.available_width() - 12.0) / 2.0;
+        let h = (ui.available_height() - 8.0).clamp(240.0, 900.0);
+        let q = self.q();
+        let locked = euler::is_gimbal_locked(self.order, q);
+        let dist = deg(euler::gimbal_lock_distance(self.order, q).unwrap_or(90.0));
+        let near = (1.0 - dist / 15.0).clamp(0.0, 1.0);
+        let time = ui.input(|i| i.time) as f32;
+        ui.horizontal(|ui| {
+            // Left: the gimbal.
+            let (rect, response) = viewport(ui, egui::vec2(w, h));
+            f.widgets.mark("gimbal:view", rect);
+            self.orbit.interact(ui, &response);
+            if f.has_3d {
+                let mut scene = Scene::new(10, self.orbit.camera());
+                scene.axes(0.6);
+                let rs = rings(self.order, self.angles.map(rad));
+                let radii = [1.75, 1.5, 1.25];
+                let pulse = if locked { 0.75 + 0.25 * (time * 6.0).sin() } else { 1.0 };
+                for (k, ring) in rs.iter().enumerate() {
+                    let align = nodrift::interp::from_rotation_arc(Vec3::Z, axis_vec(ring.axis)).unwrap_or(Quat::IDENTITY);
+                    let model = rot4(ring.frame) * rot4(align) * Mat4::from_scale(Vec3::splat(radii[k]));
+                    let mut color = axis_color(ring.axis);
+                    if k != 1 {
+                        color = mix(color, colors::AMBER, near);
+                        if locked {
+                            color = mix(colors::AMBER, colors::RED, pulse);
+                        }
+                    }
+                    scene.mesh(StaticMesh::Ring, model, color, Shading::Lit);
+                    // The hinge axis, through the centre.
+                    let half = ring.axis_world * (radii[k] + 0.12);
+                    let rod_color = mix(color, [1.0, 1.0, 1.0, 1.0], 0.2);
+                    scene.rod(-half, half, 0.018, rod_color, Shading::Lit);
+                }
+                scene.mesh(StaticMesh::Plane, rot4(q) * Mat4::from_scale(Vec3::splat(0.95)), colors::WHITE, Shading::Lit);
+                if near > 0.0 {
+                    let lost = rs[0].axis_world.cross(rs[1].axis_world).normalize_or_zero();
+                    let len = 1.1 * near.max(0.3);
+                    let c = mix(colors::AMBER, colors::RED, if locked { pulse } else { near });
+                    scene.arrow(Vec3::ZERO, lost * len, 0.035, c);
+                    scene.arrow(Vec3::ZERO, -lost * len, 0.035, c);
+                }
+                paint_scene(ui, rect, scene);
+            }
+            caption(ui, rect, &format!("Euler angles, {} (drag to orbit)", self.order), egui::Color32::from_gray(220));
+            if locked {
+                ui.painter().text(
+                    rect.center_top() + egui::vec2(0.0, 28.0),
+                    egui::Align2::CENTER_TOP,
+                    "GIMBAL LOCK: rings 1 and 3 aligned",
+                    egui::FontId::proportional(18.0),
+                    egui::Color32::from_rgb(255, 150, 70),
+                );
+            }
+
+            // Right: the quaternion arcball.
+            let (rect, response) = viewport(ui, egui::vec2(w, h));
+            f.widgets.mark("gimbal:arcball", rect);
+            let cam = self.orbit.camera();
+            if response.drag_started() {
+                self.drag_from = response.interact_pointer_pos().map(|p| arcball_vector(rect, p, &cam));
+            }
+            if response.dragged()
+                && let (Some(from), Some(pos)) = (self.drag_from, response.interact_pointer_pos())
+            {
+                let to = arcball_vector(rect, pos, &cam);
+                if let Ok(step) = nodrift::interp::from_rotation_arc(from, to)
+                    && let Ok(next) = nodrift::quat::compose(step, self.ball)
+                {
+                    self.ball = next;
+                    self.follow = false;
+                }
+                self.drag_from = Some(to);
+            }
+            if response.drag_stopped() {
+                self.drag_from = None;
+            }
+            if f.has_3d {
+                let mut scene = Scene::new(11, cam);
+                scene.axes(0.6);
+                scene.mesh(StaticMesh::Sphere, Mat4::from_scale(Vec3::splat(1.45)), [0.45, 0.6, 0.9, 0.12], Shading::Glass);
+                scene.mesh(StaticMesh::Plane, rot4(self.ball) * Mat4::from_scale(Vec3::splat(0.95)), colors::WHITE, Shading::Lit);
+                // The body axes of the quaternion's frame.
+                for (v, c) in [(Vec3::X, axis_color(Axis::X)), (Vec3::Y, axis_color(Axis::Y)), (Vec3::Z, axis_color(Axis::Z))] {
+                    scene.arrow(Vec3::ZERO, rotate(self.ball, v) * 1.3, 0.02, c);
+                }
+                paint_scene(ui, rect, scene);
+            }
+            caption(ui, rect, "Quaternion (drag to turn: arcball)", egui::Color32::from_gray(220));
+        });
+    }
+}
+
+/// The arcball: a point of the viewport onto the unit sphere, in world coordinates.
+fn arcball_vector(rect: egui::Rect, p: egui::Pos2, cam: &crate::render::Camera) -> Vec3 {
+    let r = rect.width().min(rect.height()) * 0.42;
+    let x = (p.x - rect.center().x) / r;
+    let y = -(p.y - rect.center().y) / r;
+    let d2 = x * x + y * y;
+    let (x, y, z) = if d2 <= 1.0 { (x, y, (1.0 - d2).sqrt()) } else { (x / d2.sqrt(), y / d2.sqrt(), 0.0) };
+    let forward = (cam.target - cam.eye).normalize();
+    let right = forward.cross(cam.up).normalize();
+    let up = right.cross(forward);
+    (right * x + up * y - forward * z).normalize()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn outer_and_inner_rings_align_at_lock_for_all_orders() {
+        for order in EulerOrder::ALL {
+            let [_, hi] = order.singular_middle_angles();
+            let rs = rings(order, [0.4, hi, -0.7]);
+            let cos = rs[0].axis_world.dot(rs[2].axis_world).abs();
+            assert!((cos - 1.0).abs() < 1e-5, "{order}: {cos}");
+            assert!(euler::is_gimbal_locked(order, euler::from_euler(order, 0.4, hi, -0.7)), "{order}");
+            // Away from it they are not aligned.
+            let rs = rings(order, [0.4, hi - 0.5, -0.7]);
+            assert!(rs[0].axis_world.dot(rs[2].axis_world).abs() < 0.99, "{order}");
+        }
+    }
+
+    #[test]
+    fn innermost_ring_carries_the_full_rotation() {
+        for order in EulerOrder::ALL {
+            let rs = rings(order, [0.3, 0.5, 0.7]);
+            let q = euler::from_euler(order, 0.3, 0.5, 0.7);
+            assert!(nodrift::quat::angle_between(rs[2].frame, q).unwrap_or(1.0) < 1e-6, "{order}");
+        }
+    }
+
+    #[test]
+    fn hash_round_trip() {
+        let mut v = GimbalView::default();
+        let mut p = Params::default();
+        p.push("order", "XZX-ext");
+        p.push("angles", "10,0,20");
+        v.apply(&p);
+        assert_eq!(v.order.to_string(), "XZX-ext");
+        assert_eq!(v.params().raw("angles"), Some("10,0,20"));
+        assert!(euler::is_gimbal_locked(v.order, v.q()));
+    }
+}

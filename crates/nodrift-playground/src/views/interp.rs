@@ -1,0 +1,398 @@
+//! Interpolation: the same keys played by Euler-angle lerp, slerp, nlerp and squad side by
+//! side, with the nose's path traced on a sphere, the angular speed over t, and each path's
+//! length against the geodesic.
+//!
+//! Orientations come from `nodrift::euler::from_euler` (keys, Euler lerp) and
+//! `nodrift::interp::{slerp, nlerp, squad}`; speeds and lengths from
+//! `nodrift::quat::angle_between`.
+
+use eframe::egui;
+use egui_plot::{Corner, Legend, Line, Plot, PlotPoints, VLine};
+use nodrift::euler::{self, EulerOrder};
+use nodrift::glam::{Mat4, Quat, Vec3};
+
+use crate::app::Frame;
+use crate::mesh::Mesh;
+use crate::render::{Scene, Shading, StaticMesh, paint_scene};
+use crate::route::{self, Params};
+use crate::view3d::{Orbit, caption, colors, viewport};
+use crate::views::{order_picker, rad, rgba, rot4, rotate};
+
+/// How the keys are interpolated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Linear interpolation of the three Euler angles.
+    EulerLerp,
+    /// Spherical linear interpolation.
+    Slerp,
+    /// Normalized linear interpolation.
+    Nlerp,
+    /// Spherical cubic (Shoemake's squad), smooth through the keys.
+    Squad,
+}
+
+impl Method {
+    const ALL: [Self; 4] = [Self::EulerLerp, Self::Slerp, Self::Nlerp, Self::Squad];
+
+    const fn name(self) -> &'static str {
+        match self {
+            Self::EulerLerp => "Euler lerp",
+            Self::Slerp => "slerp",
+            Self::Nlerp => "nlerp",
+            Self::Squad => "squad",
+        }
+    }
+
+    fn color(self) -> egui::Color32 {
+        match self {
+            Self::EulerLerp => egui::Color32::from_rgb(240, 95, 85),
+            Self::Slerp => egui::Color32::from_rgb(100, 210, 120),
+            Self::Nlerp => egui::Color32::from_rgb(100, 160, 255),
+            Self::Squad => egui::Color32::from_rgb(200, 130, 250),
+        }
+    }
+}
+
+const SAMPLES: usize = 240;
+const SPHERE: f32 = 1.25;
+
+/// The Interpolation view.
+pub struct InterpView {
+    order: EulerOrder,
+    /// Keys as Euler angles in `order`, degrees.
+    keys: Vec<[f32; 3]>,
+    t: f32,
+    playing: bool,
+    seconds_per_pass: f32,
+    orbit: Orbit,
+}
+
+impl Default for InterpView {
+    fn default() -> Self {
+        Self {
+            order: "ZYX".parse().unwrap_or(EulerOrder::ALL[5]),
+            keys: vec![[0.0, 0.0, 0.0], [150.0, 70.0, 40.0], [-100.0, -20.0, 170.0]],
+            t: 0.0,
+            playing: true,
+            seconds_per_pass: 6.0,
+            orbit: Orbit::new(Vec3::ZERO, 3.9),
+        }
+    }
+}
+
+/// What the view computed from the core this frame.
+struct Analysis {
+    /// Per method: orientations at the samples.
+    samples: Vec<Vec<Quat>>,
+    /// Per method: path length (radians of rotation travelled).
+    lengths: Vec<f32>,
+    /// Per method: angular speed at the samples (radians per unit t).
+    speeds: Vec<Vec<f32>>,
+    /// Sum of the angles between consecutive keys.
+    geodesic: f32,
+    key_quats: Vec<Quat>,
+}
+
+impl InterpView {
+    fn key_quats(&self) -> Vec<Quat> {
+        self.keys.iter().map(|k| euler::from_euler(self.order, rad(k[0]), rad(k[1]), rad(k[2]))).collect()
+    }
+
+    /// The orientation of `method` at global `t` in [0, 1].
+    fn eval(&self, method: Method, keys: &[Quat], t: f32) -> Quat {
+        let segments = keys.len().saturating_sub(1).max(1);
+        let u = t.clamp(0.0, 1.0) * segments as f32;
+        let i = (u.floor() as usize).min(segments - 1);
+        let s = u - i as f32;
+        let k = |j: usize| keys[j.min(keys.len() - 1)];
+        let result = match method {
+            Method::EulerLerp => {
+                let a = self.keys[i];
+                let b = self.keys[(i + 1).min(self.keys.len() - 1)];
+                let e: [f32; 3] = core::array::from_fn(|c| rad(a[c] + (b[c] - a[c]) * s));
+                Ok(euler::from_euler(self.order, e[0], e[1], e[2]))
+            }
+            Method::Slerp => nodrift::interp::slerp(k(i), k(i + 1), s),
+            Method::Nlerp => nodrift::interp::nlerp(k(i), k(i + 1), s),
+            Method::Squad => nodrift::interp::squad(k(i.saturating_sub(1)), k(i), k(i + 1), k(i + 2), s),
+        };
+        result.unwrap_or(Quat::IDENTITY)
+    }
+
+    fn analyse(&self) -> Analysis {
+        let key_quats = self.key_quats();
+        let mut samples = Vec::new();
+        let mut lengths = Vec::new();
+        let mut speeds = Vec::new();
+        for m in Method::ALL {
+            let qs: Vec<Quat> = (0..=SAMPLES).map(|j| self.eval(m, &key_quats, j as f32 / SAMPLES as f32)).collect();
+            let steps: Vec<f32> =
+                qs.windows(2).map(|w| nodrift::quat::angle_between(w[0], w[1]).unwrap_or(0.0)).collect();
+            lengths.push(steps.iter().sum());
+            speeds.push(steps.iter().map(|a| a * SAMPLES as f32).collect());
+            samples.push(qs);
+        }
+        let geodesic = key_quats.windows(2).map(|w| nodrift::quat::angle_between(w[0], w[1]).unwrap_or(0.0)).sum();
+        Analysis { samples, lengths, speeds, geodesic, key_quats }
+    }
+
+    /// Numbers for the test hook.
+    #[must_use]
+    pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let a = self.analyse();
+        vec![
+            ("t", f64::from(self.t)),
+            ("playing", f64::from(u8::from(self.playing))),
+            ("keys", self.keys.len() as f64),
+            ("geodesic", f64::from(a.geodesic)),
+            ("eulerLength", f64::from(a.lengths[0])),
+            ("slerpLength", f64::from(a.lengths[1])),
+            ("nlerpLength", f64::from(a.lengths[2])),
+            ("squadLength", f64::from(a.lengths[3])),
+        ]
+    }
+
+    /// The shareable parameters.
+    #[must_use]
+    pub fn params(&self) -> Params {
+        let mut p = Params::default();
+        p.push("order", self.order);
+        for (i, k) in self.keys.iter().enumerate() {
+            p.push(["k0", "k1", "k2", "k3"][i], route::join_f32(k));
+        }
+        if !self.playing {
+            p.push_f32("t", self.t);
+        }
+        p
+    }
+
+    /// Applies shared parameters.
+    pub fn apply(&mut self, p: &Params) {
+        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
+            self.order = o;
+        }
+        let keys: Vec<[f32; 3]> = ["k0", "k1", "k2", "k3"].iter().map_while(|k| p.floats::<3>(k)).collect();
+        if keys.len() >= 2 {
+            self.keys = keys;
+        }
+        if let Some(t) = p.f32("t") {
+            self.t = t.clamp(0.0, 1.0);
+            self.playing = false;
+        }
+    }
+
+    /// Shows the view; returns whether it animates.
+    pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
+        if !ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(egui::Key::Space)) {
+            self.playing = !self.playing;
+        }
+        if self.playing {
+            self.t += f.dt / self.seconds_per_pass;
+            if self.t > 1.0 {
+                self.t = 0.0;
+            }
+        }
+        egui::Panel::left("interp_controls").default_size(320.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
+        });
+        let analysis = self.analyse();
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.content(ui, f, &analysis));
+        });
+        self.playing
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+        ui.heading("Interpolation");
+        ui.label("The same keys, four ways. Euler lerp blends the three angles; slerp follows the great circle at constant speed; nlerp follows it at varying speed; squad bends smoothly through every key.");
+        ui.add_space(6.0);
+        ui.horizontal(|ui| {
+            let r = ui.button(if self.playing { "⏸ Pause" } else { "▶ Play" });
+            f.widgets.mark("interp:play", r.rect);
+            if r.clicked() {
+                self.playing = !self.playing;
+            }
+            let r = ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"));
+            f.widgets.mark("interp:t", r.rect);
+            if r.dragged() || r.changed() {
+                self.playing = false;
+            }
+        });
+        ui.add(egui::Slider::new(&mut self.seconds_per_pass, 1.0..=30.0).text("seconds per pass").logarithmic(true));
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.label("keys as Euler angles, order");
+            let r = order_picker(ui, "interp_order", &mut self.order);
+            f.widgets.mark("interp:order", r.rect);
+        });
+        let axes = self.order.axes().map(|a| format!("{a:?}"));
+        let mut remove = None;
+        for (i, key) in self.keys.iter_mut().enumerate() {
+            ui.horizontal(|ui| {
+                ui.label(format!("key {i}"));
+                for c in 0..3 {
+                    ui.add(egui::DragValue::new(&mut key[c]).speed(1.0).suffix("°").prefix(format!("{} ", axes[c])));
+                }
+                if i >= 2 && ui.small_button("remove").clicked() {
+                    remove = Some(i);
+                }
+            });
+        }
+        if let Some(i) = remove {
+            self.keys.remove(i);
+        }
+        if self.keys.len() < 4 {
+            let r = ui.button("add key");
+            f.widgets.mark("interp:add-key", r.rect);
+            if r.clicked() {
+                let last = self.keys.last().copied().unwrap_or_default();
+                self.keys.push([last[0] + 60.0, -last[1] * 0.5, last[2] - 45.0]);
+            }
+        }
+        ui.label(egui::RichText::new("presets").strong());
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("three keys").clicked() {
+                *self = Self { orbit: self.orbit, ..Self::default() };
+            }
+            let r = ui.button("the long way round");
+            f.widgets.mark("interp:preset-long", r.rect);
+            if r.clicked() {
+                self.keys = vec![[170.0, 10.0, 0.0], [-170.0, 10.0, 0.0]];
+            }
+            if ui.button("near gimbal lock").clicked() {
+                self.keys = vec![[-60.0, 85.0, 30.0], [80.0, 85.0, -100.0]];
+            }
+            if ui.button("half turn").clicked() {
+                self.keys = vec![[0.0, 0.0, 0.0], [0.0, 0.0, 179.0]];
+            }
+        });
+        ui.add_space(6.0);
+        ui.label(egui::RichText::new("\"The long way round\": yaw 170° to -170° is 20° apart, but lerping the angle sweeps 340° the other way.").small().weak());
+        ui.label(egui::RichText::new("keys: space play/pause").small().weak());
+    }
+
+    fn content(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>, a: &Analysis) {
+        let w = ((ui.available_width() - 18.0) / 4.0).max(120.0);
+        let h = w.min(ui.available_height() * 0.5).max(160.0);
+        let cur: Vec<Quat> = Method::ALL.iter().map(|m| self.eval(*m, &a.key_quats, self.t)).collect();
+        // Nose paths on the sphere, all methods (each view shows its own as a tube).
+        let noses: Vec<Vec<Vec3>> = a.samples.iter().map(|qs| qs.iter().map(|q| rotate(*q, Vec3::X) * SPHERE).collect()).collect();
+        ui.horizontal(|ui| {
+            for (mi, m) in Method::ALL.into_iter().enumerate() {
+                let (rect, response) = viewport(ui, egui::vec2(w, h));
+                f.widgets.mark(&format!("interp:view-{mi}"), rect);
+                self.orbit.interact(ui, &response);
+                if f.has_3d {
+                    let mut scene = Scene::new(20 + mi as u32, self.orbit.camera());
+                    scene.mesh(StaticMesh::Plane, rot4(cur[mi]) * Mat4::from_scale(Vec3::splat(0.95)), colors::WHITE, Shading::Lit);
+                    let color = rgba(m.color());
+                    let mut tube = Mesh::default();
+                    let cols = vec![[color[0], color[1], color[2]]; noses[mi].len()];
+                    tube.add_tube(&noses[mi], &cols, 0.022, 8);
+                    scene.triangles(&tube, colors::WHITE, Shading::Lit);
+                    for (oi, other) in noses.iter().enumerate() {
+                        if oi != mi {
+                            let segs: Vec<Vec3> = other.windows(2).flat_map(|w| [w[0], w[1]]).collect();
+                            let c = rgba(Method::ALL[oi].color());
+                            scene.lines(&segs, [c[0] * 0.5, c[1] * 0.5, c[2] * 0.5, 0.5]);
+                        }
+                    }
+                    for k in &a.key_quats {
+                        let p = rotate(*k, Vec3::X) * SPHERE;
+                        scene.mesh(StaticMesh::Sphere, Mat4::from_translation(p) * Mat4::from_scale(Vec3::splat(0.06)), colors::WHITE, Shading::Lit);
+                    }
+                    let nose = rotate(cur[mi], Vec3::X) * SPHERE;
+                    scene.mesh(StaticMesh::Sphere, Mat4::from_translation(nose) * Mat4::from_scale(Vec3::splat(0.075)), color, Shading::Lit);
+                    scene.mesh(StaticMesh::Sphere, Mat4::from_scale(Vec3::splat(SPHERE)), [0.5, 0.6, 0.8, 0.13], Shading::Glass);
+                    paint_scene(ui, rect, scene);
+                }
+                caption(ui, rect, m.name(), m.color());
+                ui.painter().text(
+                    rect.left_bottom() + egui::vec2(8.0, -6.0),
+                    egui::Align2::LEFT_BOTTOM,
+                    format!("path {:.3} rad", a.lengths[mi]),
+                    egui::FontId::monospace(12.0),
+                    egui::Color32::from_gray(210),
+                );
+            }
+        });
+        ui.add_space(6.0);
+        ui.label(egui::RichText::new("Angular speed over t (radians per unit t)").strong());
+        let t = self.t;
+        let response = Plot::new("speed_plot")
+            .height((ui.available_height() * 0.55).clamp(160.0, 300.0))
+            .legend(Legend::default().position(Corner::RightTop))
+            .x_axis_label("t")
+            .y_axis_label("rad / unit t")
+            .include_y(0.0)
+            .include_x(0.0)
+            .include_x(1.0)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                for (mi, m) in Method::ALL.into_iter().enumerate() {
+                    let pts: PlotPoints<'_> =
+                        a.speeds[mi].iter().enumerate().map(|(j, s)| [(j as f64 + 0.5) / SAMPLES as f64, f64::from(*s)]).collect();
+                    plot.line(Line::new(m.name(), pts).color(m.color()).width(2.0));
+                }
+                plot.vline(VLine::new("t", f64::from(t)).color(egui::Color32::from_gray(160)));
+            });
+        f.widgets.mark("interp:plot", response.response.rect);
+        ui.add_space(6.0);
+        ui.label(egui::RichText::new("Path length against the geodesic").strong());
+        egui::Grid::new("lengths").striped(true).spacing([16.0, 3.0]).show(ui, |ui| {
+            for h in ["method", "path (rad)", "geodesic through the keys (rad)", "excess", "speed min … max"] {
+                ui.label(egui::RichText::new(h).strong().small());
+            }
+            ui.end_row();
+            for (mi, m) in Method::ALL.into_iter().enumerate() {
+                ui.colored_label(m.color(), m.name());
+                ui.monospace(format!("{:.4}", a.lengths[mi]));
+                ui.monospace(format!("{:.4}", a.geodesic));
+                let excess = if a.geodesic > 0.0 { (a.lengths[mi] / a.geodesic - 1.0) * 100.0 } else { 0.0 };
+                ui.monospace(format!("{excess:+.2} %"));
+                let (lo, hi) = a.speeds[mi].iter().fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| (lo.min(*s), hi.max(*s)));
+                ui.monospace(format!("{lo:.3} … {hi:.3}"));
+                ui.end_row();
+            }
+        });
+        ui.label(
+            egui::RichText::new("Slerp's speed is constant on each segment and its path is the geodesic; nlerp takes the same path at a varying speed; Euler lerp takes a longer, curved path; squad trades a little length for a smooth turn through the keys.")
+                .small()
+                .weak(),
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slerp_is_the_geodesic_and_euler_lerp_is_longer() {
+        let v = InterpView::default();
+        let a = v.analyse();
+        assert!((a.lengths[1] - a.geodesic).abs() < 1e-3, "{} vs {}", a.lengths[1], a.geodesic);
+        assert!((a.lengths[2] - a.geodesic).abs() < 1e-3);
+        assert!(a.lengths[0] > a.geodesic + 0.05);
+    }
+
+    #[test]
+    fn slerp_speed_is_constant_per_segment_with_two_keys() {
+        let mut v = InterpView::default();
+        v.keys = vec![[0.0, 0.0, 0.0], [120.0, 40.0, 10.0]];
+        let a = v.analyse();
+        let (lo, hi) = a.speeds[1].iter().fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| (lo.min(*s), hi.max(*s)));
+        assert!((hi - lo) / hi < 1e-3, "{lo} {hi}");
+        let (lo, hi) = a.speeds[2].iter().fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| (lo.min(*s), hi.max(*s)));
+        assert!((hi - lo) / hi > 0.05, "nlerp speed should vary: {lo} {hi}");
+    }
+
+    #[test]
+    fn long_way_round() {
+        let mut v = InterpView::default();
+        v.keys = vec![[170.0, 10.0, 0.0], [-170.0, 10.0, 0.0]];
+        let a = v.analyse();
+        assert!(a.geodesic < 0.4);
+        assert!(a.lengths[0] > 5.0);
+    }
+}

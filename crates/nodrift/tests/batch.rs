@@ -1,0 +1,189 @@
+//! The batch kernels agree with the one-at-a-time functions, and reject wrong lengths.
+//! One body per test, run natively (`cargo test`) and in the browser (wasm-bindgen-test).
+
+#![allow(clippy::unwrap_used)]
+
+#[cfg(target_family = "wasm")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
+use nodrift::batch;
+use nodrift::euler::{self, EulerOrder};
+use nodrift::glam::{Mat4, Quat, Vec3};
+use nodrift::{Error, interp, quat};
+
+/// A small deterministic generator (xorshift), so the tests need no dependencies.
+struct Rng(u32);
+
+impl Rng {
+    fn f(&mut self) -> f32 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 17;
+        self.0 ^= self.0 << 5;
+        (self.0 >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+    }
+    fn quat(&mut self) -> Quat {
+        Quat::from_xyzw(self.f(), self.f(), self.f(), self.f()).normalize()
+    }
+    fn vec3(&mut self) -> Vec3 {
+        Vec3::new(self.f(), self.f(), self.f()) * 4.0
+    }
+}
+
+fn flat<const N: usize>(items: impl IntoIterator<Item = [f32; N]>) -> Vec<f32> {
+    items.into_iter().flatten().collect()
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn compose_trs_matches_glam_per_element() {
+    let mut rng = Rng(7);
+    let n = 37;
+    let t: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
+    let r: Vec<Quat> = (0..n).map(|_| rng.quat()).collect();
+    let s: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
+    let mut out = vec![0.0; 16 * n];
+    batch::compose_trs(
+        &flat(t.iter().map(|v| v.to_array())),
+        &flat(r.iter().map(|q| q.to_array())),
+        &flat(s.iter().map(|v| v.to_array())),
+        &mut out,
+    )
+    .unwrap();
+    for i in 0..n {
+        let m = Mat4::from_scale_rotation_translation(s[i], r[i], t[i]);
+        assert_eq!(&out[16 * i..16 * i + 16], &m.to_cols_array(), "element {i}");
+    }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn quat_kernels_match_per_element() {
+    let mut rng = Rng(11);
+    let n = 50;
+    let a: Vec<Quat> = (0..n).map(|_| rng.quat()).collect();
+    let b: Vec<Quat> = (0..n).map(|_| rng.quat()).collect();
+    let fa = flat(a.iter().map(|q| q.to_array()));
+    let fb = flat(b.iter().map(|q| q.to_array()));
+    let ts: Vec<f32> = (0..n).map(|i| i as f32 / n as f32).collect();
+
+    let mut out = vec![0.0; 4 * n];
+    batch::mul_quats(&fa, &fb, &mut out).unwrap();
+    for i in 0..n {
+        assert_eq!(&out[4 * i..4 * i + 4], &quat::mul(a[i], b[i]).to_array());
+    }
+
+    batch::slerp_quats(&fa, &fb, 0.3, &mut out).unwrap();
+    for i in 0..n {
+        assert_eq!(&out[4 * i..4 * i + 4], &interp::slerp(a[i], b[i], 0.3).unwrap().to_array());
+    }
+
+    batch::slerp_quats_each(&fa, &fb, &ts, &mut out).unwrap();
+    for i in 0..n {
+        assert_eq!(&out[4 * i..4 * i + 4], &interp::slerp(a[i], b[i], ts[i]).unwrap().to_array());
+    }
+
+    let scaled: Vec<f32> = fa.iter().map(|v| v * 3.0).collect();
+    batch::normalize_quats(&scaled, &mut out).unwrap();
+    for i in 0..n {
+        assert_eq!(&out[4 * i..4 * i + 4], &quat::normalize(a[i] * 3.0).unwrap().to_array());
+    }
+
+    let v: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
+    let mut out3 = vec![0.0; 3 * n];
+    batch::rotate_vec3s(&fa, &flat(v.iter().map(|v| v.to_array())), &mut out3).unwrap();
+    for i in 0..n {
+        let expected = quat::rotate_vec3(a[i], v[i]).unwrap();
+        let got = Vec3::from_slice(&out3[3 * i..3 * i + 3]);
+        assert!((got - expected).length() < 1e-5, "element {i}: {got} vs {expected}");
+    }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn mat4_kernels_match_glam() {
+    let mut rng = Rng(5);
+    let n = 9;
+    let ms: Vec<Mat4> = (0..2 * n)
+        .map(|_| Mat4::from_scale_rotation_translation(rng.vec3(), rng.quat(), rng.vec3()))
+        .collect();
+    let (a, b) = ms.split_at(n);
+    let mut out = vec![0.0; 16 * n];
+    batch::mul_mat4s(&flat(a.iter().map(Mat4::to_cols_array)), &flat(b.iter().map(Mat4::to_cols_array)), &mut out)
+        .unwrap();
+    for i in 0..n {
+        assert_eq!(&out[16 * i..16 * i + 16], &(a[i] * b[i]).to_cols_array());
+    }
+
+    let points: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
+    let fp = flat(points.iter().map(|p| p.to_array()));
+    let mut out3 = vec![0.0; 3 * n];
+    batch::transform_points(&a[0].to_cols_array(), &fp, &mut out3).unwrap();
+    for (i, p) in points.iter().enumerate() {
+        assert_eq!(&out3[3 * i..3 * i + 3], &a[0].transform_point3(*p).to_array());
+    }
+    // A projective matrix divides by w, like gl-matrix and three.js.
+    // A perspective projection (OpenGL style, fov 1 rad, aspect 1.5, near 0.1, far 100).
+    let f = 1.0 / 0.5f32.tan();
+    let proj = Mat4::from_cols_array(&[
+        f / 1.5, 0.0, 0.0, 0.0, 0.0, f, 0.0, 0.0, 0.0, 0.0, -100.1 / 99.9, -1.0, 0.0, 0.0, -20.0 / 99.9, 0.0,
+    ]);
+    batch::transform_points(&proj.to_cols_array(), &fp, &mut out3).unwrap();
+    for (i, p) in points.iter().enumerate() {
+        assert_eq!(&out3[3 * i..3 * i + 3], &proj.project_point3(*p).to_array());
+    }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn euler_kernels_match_per_element_for_all_orders() {
+    let mut rng = Rng(3);
+    let n = 12;
+    for order in EulerOrder::ALL {
+        let angles: Vec<f32> = (0..3 * n).map(|_| rng.f() * 3.0).collect();
+        let mut quats = vec![0.0; 4 * n];
+        batch::from_euler(order, &angles, &mut quats).unwrap();
+        let mut back = vec![0.0; 3 * n];
+        batch::to_euler(order, &quats, &mut back).unwrap();
+        for i in 0..n {
+            let a = &angles[3 * i..3 * i + 3];
+            let q = euler::from_euler(order, a[0], a[1], a[2]);
+            assert_eq!(&quats[4 * i..4 * i + 4], &q.to_array(), "{order} element {i}");
+            assert_eq!(&back[3 * i..3 * i + 3], &euler::to_euler(order, q).unwrap(), "{order} element {i}");
+        }
+    }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn wrong_lengths_are_errors_naming_the_argument_and_leave_out_untouched() {
+    let q2 = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let mut out = [7.0; 32];
+
+    let e = batch::compose_trs(&[0.0; 6], &q2[..7], &[1.0; 6], &mut out).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { arg: "rotations", .. }), "{e}");
+    let e = batch::compose_trs(&[0.0; 5], &q2, &[1.0; 6], &mut out).unwrap_err();
+    assert_eq!(e, Error::WrongLength { arg: "translations", expected: 6, given: 5 });
+    let e = batch::compose_trs(&[0.0; 6], &q2, &[1.0; 6], &mut out[..31]).unwrap_err();
+    assert_eq!(e, Error::WrongLength { arg: "out", expected: 32, given: 31 });
+    assert!(out.iter().all(|v| *v == 7.0));
+
+    let e = batch::mul_quats(&q2, &q2[..4], &mut out[..8]).unwrap_err();
+    assert_eq!(e, Error::WrongLength { arg: "b", expected: 8, given: 4 });
+    let e = batch::slerp_quats_each(&q2, &q2, &[0.5], &mut out[..8]).unwrap_err();
+    assert_eq!(e, Error::WrongLength { arg: "t", expected: 2, given: 1 });
+    let e = batch::transform_points(&[0.0; 15], &[0.0; 3], &mut out[..3]).unwrap_err();
+    assert_eq!(e, Error::WrongLength { arg: "matrix", expected: 16, given: 15 });
+    let e = batch::from_euler(EulerOrder::ALL[0], &[0.0; 4], &mut out[..4]).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { arg: "angles", .. }), "{e}");
+    assert!(e.to_string().contains("multiple of 3"), "{e}");
+
+    // Values are checked where the per-element function checks them.
+    let e = batch::slerp_quats(&q2, &q2, f32::NAN, &mut out[..8]).unwrap_err();
+    assert_eq!(e, Error::NonFinite { arg: "t" });
+    let e = batch::normalize_quats(&[0.0; 4], &mut out[..4]).unwrap_err();
+    assert_eq!(e, Error::ZeroLength { arg: "quats" });
+
+    // Empty batches are fine.
+    batch::compose_trs(&[], &[], &[], &mut []).unwrap();
+    batch::mul_quats(&[], &[], &mut []).unwrap();
+}

@@ -1,0 +1,67 @@
+// The playground's browser end-to-end tests (part of `npm test`):
+// build the playground (release), serve web/ on a free port, drive the system Chromium with
+// playwright-core through tests/e2e/*.test.mjs, and print "N passed, N failed".
+//
+//   node scripts/test-playground.mjs              build, then test
+//   node scripts/test-playground.mjs --no-build   test what is in web/pkg/
+//   node scripts/test-playground.mjs gimbal       only tests whose name contains "gimbal"
+import { existsSync, readdirSync } from "node:fs";
+import { join } from "node:path";
+import { pathToFileURL } from "node:url";
+import { chromium as chromiumPath, chromiumArgs, fail, root } from "./lib.mjs";
+import { buildPlayground, pkgDir, wasmName } from "./build-playground.mjs";
+import { serve } from "./serve.mjs";
+
+const args = process.argv.slice(2);
+const filter = args.find((a) => !a.startsWith("--"));
+if (!args.includes("--no-build")) buildPlayground();
+if (!existsSync(join(pkgDir, wasmName))) fail("web/pkg has no build: run without --no-build");
+
+const { chromium } = await import("playwright-core");
+const { server, url } = await serve(join(root, "web"), 0);
+const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
+
+const dir = join(root, "tests", "e2e");
+const tests = [];
+for (const file of readdirSync(dir).filter((f) => f.endsWith(".test.mjs")).sort()) {
+  const mod = await import(pathToFileURL(join(dir, file)).href);
+  for (const t of mod.tests) tests.push({ ...t, file });
+}
+
+let passed = 0;
+let failed = 0;
+const failures = [];
+for (const t of tests) {
+  if (filter && !t.name.includes(filter)) continue;
+  const context = await browser.newContext({ viewport: { width: 1400, height: 900 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on("console", (msg) => {
+    if (msg.type() === "error") errors.push(`console.error: ${msg.text()}`);
+  });
+  page.on("pageerror", (err) => errors.push(`page error: ${err.message}`));
+  const started = Date.now();
+  try {
+    await t.fn({ page, url, browser });
+    const panic = await page.evaluate(() => (typeof window.__nodriftPanic === "function" ? window.__nodriftPanic() : null));
+    if (panic) throw new Error(`panic: ${panic}`);
+    if (errors.length) throw new Error(`errors in the page:\n    ${errors.join("\n    ")}`);
+    passed++;
+    console.log(`  ok    ${t.name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
+  } catch (e) {
+    failed++;
+    failures.push(t.name);
+    console.log(`  FAIL  ${t.name}\n        ${String(e?.message ?? e).split("\n").join("\n        ")}`);
+  } finally {
+    await context.close();
+  }
+}
+await browser.close();
+server.close();
+
+console.log(`\nplayground e2e: ${passed} passed, ${failed} failed`);
+if (failed > 0) {
+  console.log(`failed: ${failures.join("; ")}`);
+  process.exit(1);
+}
+if (passed === 0) fail("no playground test ran");
