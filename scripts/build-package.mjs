@@ -69,6 +69,7 @@ const rustflags = [process.env.RUSTFLAGS ?? "", simd ? "-C target-feature=+simd1
 run("cargo", [
   "build", "-p", "nodrift-wasm", "--lib", "--target", "wasm32-unknown-unknown", "--profile", "wasm-release",
   "--config", "profile.wasm-release.strip=false",
+  ...(process.env.NODRIFT_CARGO_CONFIG ?? "").split(" ").filter(Boolean).flatMap((c) => ["--config", c]),
 ], {
   env: { ...process.env, RUSTFLAGS: rustflags, CARGO_TARGET_DIR: targetDir },
 });
@@ -128,6 +129,9 @@ glue = patch(
   "throw new Error(__nodrift_message(getStringFromWasm0(arg0, arg1)));",
   "reword wasm-bindgen's throw",
 );
+// free() (and Symbol.dispose) twice is harmless, as for other disposables.
+glue = patch(glue, /(\n\s+)wasm\.(__wbg_\w+_free)\(ptr, 0\);/g, "$1if (ptr !== 0) wasm.$2(ptr, 0);", "make free() idempotent");
+
 // Arrays and strings: a clear TypeError naming the parameter instead of "Cannot read
 // properties of undefined (reading 'length')" from deep inside the glue.
 glue = patch(glue, /(?<!function )passArrayF32ToWasm0\((\w+), /g, 'passArrayF32ToWasm0(__nodrift_array($1, "$1"), ', "check array arguments");
@@ -168,7 +172,6 @@ writeFileSync(join(dist, "nodrift_bg.js"), glue.replace('/* @ts-self-types="./no
 writeFileSync(join(dist, "nodrift.d.ts"), dts);
 copyFileSync(join(jsSrc, "nodrift.js"), join(dist, "nodrift.js"));
 copyFileSync(join(stage, "nodrift_bg.opt.wasm"), join(dist, "nodrift_bg.wasm"));
-copyFileSync(join(stage, "nodrift_bg.wasm.d.ts"), join(dist, "nodrift_bg.wasm.d.ts"));
 writeFileSync(stamp, flavour);
 
 const size = statSync(join(dist, "nodrift_bg.wasm")).size;

@@ -124,6 +124,38 @@ fn strategy(func: &'static str, name: &str) -> Result<Strategy, JsError> {
     name.parse().map_err(err(func))
 }
 
+/// The core names the fields of `Params` in snake_case; errors name the JS options instead.
+fn js_names(e: nodrift::Error) -> nodrift::Error {
+    use nodrift::Error as E;
+    let name = |arg: &'static str| match arg {
+        "scale" => "options.scale",
+        "axis" => "options.axis",
+        "angle_per_frame" => "options.anglePerFrame",
+        "quantize_grid" => "options.quantizeGrid",
+        "mantissa_bits" => "options.mantissaBits",
+        "series_points_per_decade" => "options.seriesPointsPerDecade",
+        other => other,
+    };
+    match e {
+        E::NonFinite { arg } => E::NonFinite { arg: name(arg) },
+        E::ZeroLength { arg } => E::ZeroLength { arg: name(arg) },
+        E::OutOfRange { arg, expected } => E::OutOfRange {
+            arg: name(arg),
+            expected,
+        },
+        E::WrongLength {
+            arg,
+            expected,
+            given,
+        } => E::WrongLength {
+            arg: name(arg),
+            expected,
+            given,
+        },
+        other => other,
+    }
+}
+
 #[wasm_bindgen]
 impl DriftSimulator {
     /// A simulator at frame 0 with the given options (see `DriftOptions`; all optional).
@@ -190,24 +222,9 @@ impl DriftSimulator {
                     count(F, "options.seriesPointsPerDecade", n, 1000.0)? as u32;
             }
         }
-        drift::Simulator::new(p).map(DriftSimulator).map_err(|e| {
-            // The core names its fields in snake_case; name the JS options instead.
-            let mut m = crate::util::message(&e);
-            for (from, to) in [
-                ("`scale`", "`options.scale`"),
-                ("`axis`", "`options.axis`"),
-                ("`angle_per_frame`", "`options.anglePerFrame`"),
-                ("`quantize_grid`", "`options.quantizeGrid`"),
-                ("`mantissa_bits`", "`options.mantissaBits`"),
-                (
-                    "`series_points_per_decade`",
-                    "`options.seriesPointsPerDecade`",
-                ),
-            ] {
-                m = m.replace(from, to);
-            }
-            fail(F, &m)
-        })
+        drift::Simulator::new(p)
+            .map(DriftSimulator)
+            .map_err(|e| err(F)(js_names(e)))
     }
 
     /// The strategies, in the order of the seed: `naive`, `rotation_and_scale`,

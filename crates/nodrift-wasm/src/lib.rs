@@ -40,7 +40,7 @@ pub use drift::DriftSimulator;
 pub use matrix::*;
 pub use pool::TransformPool;
 pub use quat::Quat;
-pub use trs::Trs;
+pub use trs::{Trs, decompose, decompose_polar};
 
 /// The message the bindings give a core error (for the tests: it must equal its `Display`).
 #[doc(hidden)]

@@ -21,14 +21,15 @@ fn to_js(func: &str, e: nodrift::Error) -> JsError {
 ///
 /// Rust's float formatting (`{:e}` in the core's messages) would add about 10 KiB gzip to the
 /// module, so the bindings format the message themselves; `tests/web.rs` checks that the
-/// text matches the core's `Display` for every variant.
+/// text matches the core's `Display` for every variant. (The Euler order is quoted as is, not
+/// `{:?}`-escaped, which only differs for orders with quotes or control characters.)
 pub(crate) fn message(e: &nodrift::Error) -> String {
     use nodrift::Error as E;
     match e {
         E::NonFinite { arg } => format!("`{arg}` contains NaN or infinity"),
         E::ZeroLength { arg } => format!("`{arg}` has zero length, no direction"),
         E::UnknownEulerOrder { given } => format!(
-            "unknown Euler order {given:?}: expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ, optionally with the suffix \"-ext\" for extrinsic"
+            "unknown Euler order \"{given}\": expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ, optionally with the suffix \"-ext\" for extrinsic"
         ),
         E::SingularMatrix { determinant } => format!(
             "matrix is singular (determinant of the 3x3 part is {}): it has no rotation and scale",
@@ -76,9 +77,12 @@ pub(crate) fn num(x: f32) -> String {
 /// `x` in scientific notation with the fewest digits that read back as the same `f32`
 /// (`"1.5e-7"`, `"0e0"`), the format of Rust's `{:e}`, by JS.
 pub(crate) fn sci(x: f32) -> String {
-    shortest(x, |n, d| n.to_exponential(d))
-        .replace("e+", "e")
-        .replace(".e", "e")
+    // JS writes "1.5e+7" where Rust writes "1.5e7".
+    let mut s = shortest(x, |n, d| n.to_exponential(d));
+    if let Some(i) = s.find("e+") {
+        s.remove(i + 1);
+    }
+    s
 }
 
 fn shortest(
@@ -199,7 +203,8 @@ pub(crate) fn count(func: &'static str, arg: &str, v: f64, max: f64) -> Result<u
 
 /// Runs a batch kernel into the JS `Float32Array` `out`: the kernel writes a wasm-side buffer
 /// of `out.length` floats, which is copied into `out` when it succeeds (so `out` is unchanged
-/// on error, and is never copied in: it is output only).
+/// on error, and is never copied in: it is output only). The buffer is kept between calls
+/// (no allocation or zeroing per call), up to 16 MiB.
 pub(crate) fn with_out(
     func: &'static str,
     out: &JsValue,
@@ -208,10 +213,26 @@ pub(crate) fn with_out(
     let Some(out) = out.dyn_ref::<js_sys::Float32Array>() else {
         return Err(fail(func, "`out` must be a Float32Array"));
     };
-    let mut buf = vec![0.0; out.length() as usize];
-    kernel(&mut buf).map_err(err(func))?;
-    out.copy_from(&buf);
-    Ok(())
+    let len = out.length() as usize;
+    SCRATCH.with_borrow_mut(|buf| {
+        if buf.len() < len {
+            buf.resize(len, 0.0);
+        }
+        let r = kernel(&mut buf[..len])
+            .map_err(err(func))
+            .map(|()| out.copy_from(&buf[..len]));
+        if buf.len() > KEEP_SCRATCH {
+            *buf = Vec::new();
+        }
+        r
+    })
+}
+
+/// The largest scratch buffer [`with_out`] keeps between calls, in floats (16 MiB).
+const KEEP_SCRATCH: usize = 1 << 22;
+
+thread_local! {
+    static SCRATCH: core::cell::RefCell<Vec<f32>> = const { core::cell::RefCell::new(Vec::new()) };
 }
 
 /// Reads the `Float32Array(16)` matrix `m`, lets `f` change it, and writes it back.

@@ -184,7 +184,7 @@ fn pool_views_survive_memory_growth_when_read_again() {
         5.0,
         "a write through the new view reached wasm"
     );
-    assert_eq!(pool.matrices().get_index(16 + 13), 42.0);
+    assert_eq!(pool.matrices().get_index(16 + 14), 42.0);
     // Storage is 16-byte aligned.
     assert_eq!(pool.rotations().byte_offset() % 16, 0);
     assert_eq!(pool.matrices().byte_offset() % 16, 0);

@@ -76,7 +76,7 @@ fn matrix_worst(from_mat3: impl Fn(&nodrift::glam::Mat3) -> Quat) -> (f64, f64) 
     let (mut random, mut near_pi) = (0.0f64, 0.0f64);
     for i in 0..20_000 {
         let angle = if i % 2 == 0 {
-            rng.uniform(0.0, 3.14)
+            rng.uniform(0.0, 3.1)
         } else {
             std::f64::consts::PI - 10f64.powf(rng.uniform(-7.0, -2.0))
         };

@@ -18,9 +18,16 @@
 //! So a slice of `n` matrices is exactly what `InstancedMesh.instanceMatrix.array` in three.js
 //! holds, and a slice of quaternions is what `Quaternion.multiplyQuaternionsFlat` reads.
 //! Quaternions and matrices are 16 bytes per element, or a multiple of it, so when the slice
-//! starts 16-byte aligned (as `Vec<f32>` storage and `Float32Array` views of wasm memory
-//! allocated by nodrift do) every element is too, which suits the SIMD128, SSE2 and NEON
-//! backends of glam. Alignment is not required: any `&[f32]` works.
+//! starts 16-byte aligned (as the storage of the JS package's `TransformPool` does) every
+//! element is too, which suits SIMD loads. Alignment is not required: any `&[f32]` works.
+//!
+//! # Speed
+//!
+//! The hot kernels (products, compose, slerp) are written out as plain `f32`
+//! arithmetic on arrays, in the operation order of glam's scalar backend, rather than through
+//! glam's types: the npm package is built for size (`opt-level = "z"`), where the optimizer
+//! does not inline glam's operators, and a call per operation would cost more than the math.
+//! Written out, they compile to straight-line code at any optimization level.
 //!
 //! # Errors
 //!
@@ -40,7 +47,7 @@ use crate::{interp, quat};
 /// The number of elements of `stride` floats in `slice`, or an error naming `arg` when the
 /// length is not a multiple of `stride`.
 fn count(arg: &'static str, slice: &[f32], stride: usize, what: &'static str) -> Result<usize> {
-    if slice.len() % stride == 0 {
+    if slice.len().is_multiple_of(stride) {
         Ok(slice.len() / stride)
     } else {
         Err(Error::OutOfRange {
@@ -73,14 +80,80 @@ fn quat(c: &[f32; 4]) -> Quat {
     Quat::from_xyzw(c[0], c[1], c[2], c[3])
 }
 
-#[inline]
-fn vec3(c: &[f32; 3]) -> Vec3 {
-    Vec3::new(c[0], c[1], c[2])
+/// `T * R * S` as a column-major array, as glam's `Mat4::from_scale_rotation_translation`.
+#[inline(always)]
+fn compose(t: &[f32; 3], r: &[f32; 4], s: &[f32; 3]) -> [f32; 16] {
+    let [x, y, z, w] = *r;
+    let (x2, y2, z2) = (x + x, y + y, z + z);
+    let (xx, xy, xz) = (x * x2, x * y2, x * z2);
+    let (yy, yz, zz) = (y * y2, y * z2, z * z2);
+    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+    let [sx, sy, sz] = *s;
+    [
+        (1.0 - (yy + zz)) * sx,
+        (xy + wz) * sx,
+        (xz - wy) * sx,
+        0.0,
+        (xy - wz) * sy,
+        (1.0 - (xx + zz)) * sy,
+        (yz + wx) * sy,
+        0.0,
+        (xz + wy) * sz,
+        (yz - wx) * sz,
+        (1.0 - (xx + yy)) * sz,
+        0.0,
+        t[0],
+        t[1],
+        t[2],
+        1.0,
+    ]
+}
+
+/// The Hamilton product `a * b` of `[x, y, z, w]` arrays.
+#[inline(always)]
+fn qmul(a: &[f32; 4], b: &[f32; 4]) -> [f32; 4] {
+    let [x0, y0, z0, w0] = *a;
+    let [x1, y1, z1, w1] = *b;
+    [
+        w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1,
+        w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1,
+        w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1,
+        w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1,
+    ]
+}
+
+/// `q v q^-1` for a unit `q`: `v (w² - |b|²) + 2 (v · b) b + 2 w (b × v)`.
+#[inline(always)]
+fn qrotate(q: &[f32; 4], v: &[f32; 3]) -> [f32; 3] {
+    let [bx, by, bz, w] = *q;
+    let [vx, vy, vz] = *v;
+    let k = w * w - (bx * bx + by * by + bz * bz);
+    let d = 2.0 * (vx * bx + vy * by + vz * bz);
+    let w2 = w * 2.0;
+    [
+        vx * k + bx * d + (by * vz - bz * vy) * w2,
+        vy * k + by * d + (bz * vx - bx * vz) * w2,
+        vz * k + bz * d + (bx * vy - by * vx) * w2,
+    ]
+}
+
+/// `a * b` of column-major 4x4 arrays.
+#[inline(always)]
+fn mat4_mul(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
+    let mut o = [0.0; 16];
+    for c in 0..4 {
+        let [b0, b1, b2, b3] = [b[4 * c], b[4 * c + 1], b[4 * c + 2], b[4 * c + 3]];
+        for r in 0..4 {
+            o[4 * c + r] = a[r] * b0 + a[4 + r] * b1 + a[8 + r] * b2 + a[12 + r] * b3;
+        }
+    }
+    o
 }
 
 /// Composes `n` transforms from translation, rotation and scale into column-major 4x4
 /// matrices: `out[i] = T(translations[i]) * R(rotations[i]) * S(scales[i])`, the same matrix
-/// as [`Mat4::from_scale_rotation_translation`] (and `Trs::to_mat4`).
+/// as [`Mat4::from_scale_rotation_translation`] and `Trs::to_mat4` compute it (the same
+/// formula; equal to the last bit with glam's scalar backend, within an ulp of its SIMD ones).
 ///
 /// `n` is `rotations.len() / 4`; `translations` and `scales` must hold `3 n` floats and `out`
 /// `16 n`. Rotations are used as given (unit quaternions expected).
@@ -104,7 +177,7 @@ pub fn compose_trs(
     let (s, _) = scales.as_chunks::<3>();
     let (m, _) = out.as_chunks_mut::<16>();
     for (((m, t), r), s) in m.iter_mut().zip(t).zip(r).zip(s) {
-        *m = Mat4::from_scale_rotation_translation(vec3(s), quat(r), vec3(t)).to_cols_array();
+        *m = compose(t, r, s);
     }
     Ok(())
 }
@@ -126,7 +199,7 @@ pub fn mul_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
     let (b, _) = b.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<4>();
     for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-        *o = (quat(a) * quat(b)).to_array();
+        *o = qmul(a, b);
     }
     Ok(())
 }
@@ -148,15 +221,22 @@ pub fn mul_mat4s(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
     let (b, _) = b.as_chunks::<16>();
     let (o, _) = out.as_chunks_mut::<16>();
     for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-        *o = (Mat4::from_cols_array(a) * Mat4::from_cols_array(b)).to_cols_array();
+        *o = mat4_mul(a, b);
     }
     Ok(())
 }
 
 /// Spherical linear interpolation of `n` pairs at one parameter `t`:
-/// `out[i] = slerp(a[i], b[i], t)` with the accuracy of [`interp::slerp`] (shortest path,
-/// inputs need not be unit, computed in f64, within 1e-6 rad also for nearly identical and
-/// nearly opposite pairs).
+/// `out[i] = slerp(a[i], b[i], t)` along the shorter arc, within 1e-6 rad of
+/// [`interp::slerp`] (measured worst: about 3e-7), also for nearly identical and nearly
+/// opposite pairs. Inputs need not be unit; the results are.
+///
+/// For speed it does not use `sin` and `acos`: for `t` in `[0, 1]` the slerp weights
+/// `sin((1 - t) θ) / sin θ` and `sin(t θ) / sin θ` are evaluated in `f32` as polynomials in
+/// `cos θ - 1` (Eberly, "A Fast and Accurate Algorithm for Computing SLERP", 2011), which is
+/// accurate over the whole half-sphere after the shorter-arc sign flip and vectorizes.
+/// For `t` outside `[0, 1]` and for inputs that are zero or not finite it falls back to
+/// [`interp::slerp`] per element (which also reports the error).
 ///
 /// `n` is `a.len() / 4`; `b` and `out` must hold `4 n` floats.
 ///
@@ -169,11 +249,44 @@ pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> 
     let n = count("a", a, 4, QUATS)?;
     expect("b", b, n, 4)?;
     expect("out", out, n, 4)?;
-    let (a, _) = a.as_chunks::<4>();
-    let (b, _) = b.as_chunks::<4>();
-    let (o, _) = out.as_chunks_mut::<4>();
-    for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-        *o = interp::slerp(quat(a), quat(b), t)?.to_array();
+    if !t.is_finite() {
+        return Err(Error::NonFinite { arg: "t" });
+    }
+    let w = Weights::new(t);
+    // Four pairs at a time: four independent chains of the series, which the processor
+    // overlaps.
+    let (a4, a1) = a.as_chunks::<16>();
+    let (b4, b1) = b.as_chunks::<16>();
+    let (o4, o1) = out.as_chunks_mut::<16>();
+    for ((o, a), b) in o4.iter_mut().zip(a4).zip(b4) {
+        let (a, _) = a.as_chunks::<4>();
+        let (b, _) = b.as_chunks::<4>();
+        let pairs = [
+            prepare(&a[0], &b[0]),
+            prepare(&a[1], &b[1]),
+            prepare(&a[2], &b[2]),
+            prepare(&a[3], &b[3]),
+        ];
+        let xm1 = |k: usize| pairs[k].map_or(0.0, |p| p.2);
+        let (wa, wb) = w.eval4([xm1(0), xm1(1), xm1(2), xm1(3)]);
+        let (o, _) = o.as_chunks_mut::<4>();
+        for k in 0..4 {
+            o[k] = match finish(pairs[k], wa[k], wb[k]) {
+                Some(q) => q,
+                None => interp::slerp(quat(&a[k]), quat(&b[k]), t)?.to_array(),
+            };
+        }
+    }
+    let (a1, _) = a1.as_chunks::<4>();
+    let (b1, _) = b1.as_chunks::<4>();
+    let (o1, _) = o1.as_chunks_mut::<4>();
+    for ((o, a), b) in o1.iter_mut().zip(a1).zip(b1) {
+        let p = prepare(a, b);
+        let (wa, wb) = w.eval(p.map_or(0.0, |p| p.2));
+        *o = match finish(p, wa, wb) {
+            Some(q) => q,
+            None => interp::slerp(quat(a), quat(b), t)?.to_array(),
+        };
     }
     Ok(())
 }
@@ -194,9 +307,173 @@ pub fn slerp_quats_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Res
     let (b, _) = b.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<4>();
     for (((o, a), b), t) in o.iter_mut().zip(a).zip(b).zip(t) {
-        *o = interp::slerp(quat(a), quat(b), *t)?.to_array();
+        if !t.is_finite() {
+            return Err(Error::NonFinite { arg: "t" });
+        }
+        let p = prepare(a, b);
+        let (wa, wb) = Weights::new(*t).eval(p.map_or(0.0, |p| p.2));
+        *o = match finish(p, wa, wb) {
+            Some(q) => q,
+            None => interp::slerp(quat(a), quat(b), *t)?.to_array(),
+        };
     }
     Ok(())
+}
+
+/// Terms of Eberly's series: 16 in f32 keep its truncation error at 3e-8 for all `cos θ` in
+/// `[0, 1]` and `s` in `[0, 1]` (8 terms, as in the paper's listing, leave 2e-5).
+const EBERLY_N: usize = 16;
+/// The last term is scaled by `1 + mu` to stand in for the tail; this `1 + mu` minimizes the
+/// maximum error for 16 terms (found numerically).
+const EBERLY_ONE_PLUS_MU: f32 = 1.916_672_1;
+
+/// `[u, v]` with `u[i] = 1 / (k (2k + 1))` and `v[i] = k / (2k + 1)` for `k = i + 1`, the last
+/// pair times `1 + mu`.
+const EBERLY: [[f32; EBERLY_N]; 2] = {
+    let mut c = [[0.0; EBERLY_N]; 2];
+    let mut i = 0;
+    while i < EBERLY_N {
+        let k = (i + 1) as f32;
+        let scale = if i + 1 == EBERLY_N {
+            EBERLY_ONE_PLUS_MU
+        } else {
+            1.0
+        };
+        c[0][i] = scale / (k * (2.0 * k + 1.0));
+        c[1][i] = scale * k / (2.0 * k + 1.0);
+        i += 1;
+    }
+    c
+};
+
+/// The two slerp weights `sin((1 - t) θ) / sin θ` and `sin(t θ) / sin θ` as functions of
+/// `x - 1 = cos θ - 1`, by Eberly's series `s (1 + c0 (x - 1) (1 + c1 (x - 1) (1 + ...)))` with
+/// `c_i = u_i s² - v_i`, for `s = 1 - t` and `s = t`. `None` for `t` outside `[0, 1]`, where
+/// the series does not hold.
+struct Weights(Option<([f32; EBERLY_N], [f32; EBERLY_N], f32)>);
+
+impl Weights {
+    #[inline]
+    fn new(t: f32) -> Self {
+        if !(0.0..=1.0).contains(&t) {
+            return Self(None);
+        }
+        let d = 1.0 - t;
+        let (t2, d2) = (t * t, d * d);
+        let ct = core::array::from_fn(|i| EBERLY[0][i] * t2 - EBERLY[1][i]);
+        let cd = core::array::from_fn(|i| EBERLY[0][i] * d2 - EBERLY[1][i]);
+        Self(Some((cd, ct, t)))
+    }
+
+    /// `(weight of a, weight of b)`, NaN when `t` is out of range (the caller falls back).
+    #[inline]
+    fn eval(&self, xm1: f32) -> (f32, f32) {
+        let Some((cd, ct, t)) = &self.0 else {
+            return (f32::NAN, f32::NAN);
+        };
+        let (mut ad, mut at) = (1.0, 1.0);
+        for i in (0..EBERLY_N).rev() {
+            ad = 1.0 + cd[i] * xm1 * ad;
+            at = 1.0 + ct[i] * xm1 * at;
+        }
+        ((1.0 - t) * ad, t * at)
+    }
+
+    /// [`Weights::eval`] for four `x - 1` at once (four independent chains, which the
+    /// processor overlaps).
+    #[inline]
+    fn eval4(&self, xm1: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+        let Some((cd, ct, t)) = &self.0 else {
+            return ([f32::NAN; 4], [f32::NAN; 4]);
+        };
+        let (ad, at) = series4(cd, ct, xm1);
+        let d = 1.0 - t;
+        (
+            [ad[0] * d, ad[1] * d, ad[2] * d, ad[3] * d],
+            [at[0] * t, at[1] * t, at[2] * t, at[3] * t],
+        )
+    }
+}
+
+/// Both chains of the series for four `x - 1`: with SIMD128 in one `v128` each (the
+/// intrinsics compile to single instructions at any optimization level), else in scalars.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn series4(cd: &[f32; EBERLY_N], ct: &[f32; EBERLY_N], xm1: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+    use core::arch::wasm32::{
+        f32x4, f32x4_add, f32x4_extract_lane as lane, f32x4_mul, f32x4_splat,
+    };
+    let x = f32x4(xm1[0], xm1[1], xm1[2], xm1[3]);
+    let one = f32x4_splat(1.0);
+    let (mut ad, mut at) = (one, one);
+    for i in (0..EBERLY_N).rev() {
+        ad = f32x4_add(one, f32x4_mul(f32x4_mul(x, f32x4_splat(cd[i])), ad));
+        at = f32x4_add(one, f32x4_mul(f32x4_mul(x, f32x4_splat(ct[i])), at));
+    }
+    (
+        [lane::<0>(ad), lane::<1>(ad), lane::<2>(ad), lane::<3>(ad)],
+        [lane::<0>(at), lane::<1>(at), lane::<2>(at), lane::<3>(at)],
+    )
+}
+
+/// Both chains of the series for four `x - 1`, in scalars.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+fn series4(cd: &[f32; EBERLY_N], ct: &[f32; EBERLY_N], xm1: [f32; 4]) -> ([f32; 4], [f32; 4]) {
+    let (mut ad, mut at) = ([1.0f32; 4], [1.0f32; 4]);
+    for i in (0..EBERLY_N).rev() {
+        for k in 0..4 {
+            ad[k] = 1.0 + cd[i] * xm1[k] * ad[k];
+            at[k] = 1.0 + ct[i] * xm1[k] * at[k];
+        }
+    }
+    (ad, at)
+}
+
+/// A pair ready for the series: `a / |a|`, `±b / |b|` in `a`'s hemisphere, and `cos θ - 1`.
+type Prepared = ([f32; 4], [f32; 4], f32);
+
+/// Normalizes a pair for the series and puts `b` in `a`'s hemisphere, or `None` for a zero,
+/// tiny, huge or non-finite input (left to the f64 slerp).
+fn prepare(a: &[f32; 4], b: &[f32; 4]) -> Option<Prepared> {
+    let [ax, ay, az, aw] = *a;
+    let [bx, by, bz, bw] = *b;
+    let la = (ax * ax + ay * ay + az * az + aw * aw).sqrt();
+    let lb = (bx * bx + by * by + bz * bz + bw * bw).sqrt();
+    // Written so that NaN fails.
+    if !(la > 1e-18 && lb > 1e-18 && la < 1e18 && lb < 1e18) {
+        return None;
+    }
+    // The hemisphere is chosen by the sign of the dot product in f64 of the inputs as given,
+    // as `interp::slerp` does, so both go the same way round for rotations 180 degrees apart.
+    let d = f64::from(ax) * f64::from(bx)
+        + f64::from(ay) * f64::from(by)
+        + f64::from(az) * f64::from(bz)
+        + f64::from(aw) * f64::from(bw);
+    let ia = 1.0 / la;
+    let ib = if d < 0.0 { -1.0 / lb } else { 1.0 / lb };
+    let a = [ax * ia, ay * ia, az * ia, aw * ia];
+    let b = [bx * ib, by * ib, bz * ib, bw * ib];
+    let x = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    Some((a, b, x.clamp(0.0, 1.0) - 1.0))
+}
+
+/// `normalize(wa a + wb b)`, or `None` if anything went wrong (then the f64 slerp decides).
+fn finish(pair: Option<Prepared>, wa: f32, wb: f32) -> Option<[f32; 4]> {
+    let (a, b, _) = pair?;
+    let q = [
+        a[0] * wa + b[0] * wb,
+        a[1] * wa + b[1] * wb,
+        a[2] * wa + b[2] * wb,
+        a[3] * wa + b[3] * wb,
+    ];
+    let len = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    if len.is_finite() && len > 0.5 {
+        let inv = 1.0 / len;
+        Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
+    } else {
+        None
+    }
 }
 
 /// Transforms `n` points by one column-major 4x4 matrix: `out[i] = M points[i]` with
@@ -225,13 +502,14 @@ pub fn transform_points(matrix: &[f32], points: &[f32], out: &mut [f32]) -> Resu
     let affine = m.row(3) == glam::Vec4::W;
     let (p, _) = points.as_chunks::<3>();
     let (o, _) = out.as_chunks_mut::<3>();
+    // glam's SIMD point transforms are fast here, unlike its other operators (measured).
     if affine {
         for (o, p) in o.iter_mut().zip(p) {
-            *o = m.transform_point3(vec3(p)).to_array();
+            *o = m.transform_point3(Vec3::from_array(*p)).to_array();
         }
     } else {
         for (o, p) in o.iter_mut().zip(p) {
-            *o = m.project_point3(vec3(p)).to_array();
+            *o = m.project_point3(Vec3::from_array(*p)).to_array();
         }
     }
     Ok(())
@@ -252,7 +530,7 @@ pub fn rotate_vec3s(rotations: &[f32], vectors: &[f32], out: &mut [f32]) -> Resu
     let (v, _) = vectors.as_chunks::<3>();
     let (o, _) = out.as_chunks_mut::<3>();
     for ((o, r), v) in o.iter_mut().zip(r).zip(v) {
-        *o = (quat(r) * vec3(v)).to_array();
+        *o = qrotate(r, v);
     }
     Ok(())
 }

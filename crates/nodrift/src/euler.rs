@@ -187,12 +187,10 @@ impl FromStr for EulerOrder {
             given: s.to_owned(),
         };
         let trimmed = s.trim();
-        let (letters, extrinsic) = match trimmed.len().checked_sub(4) {
-            Some(cut)
-                if trimmed.is_char_boundary(cut) && trimmed[cut..].eq_ignore_ascii_case("-ext") =>
-            {
-                (&trimmed[..cut], true)
-            }
+        // `get` rather than slicing: no panic path (and its formatting code) in the wasm.
+        let cut = trimmed.len().saturating_sub(4);
+        let (letters, extrinsic) = match (trimmed.get(..cut), trimmed.get(cut..)) {
+            (Some(head), Some(tail)) if tail.eq_ignore_ascii_case("-ext") => (head, true),
             _ => (trimmed, false),
         };
         let mut axes = [Axis::X; 3];
@@ -396,7 +394,8 @@ pub fn is_gimbal_locked(order: EulerOrder, q: Quat) -> bool {
 mod tests {
     use super::*;
 
-    #[test]
+    #[cfg_attr(not(target_family = "wasm"), test)]
+    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
     fn parses_all_orders_and_prints_them_back() {
         for order in EulerOrder::ALL {
             let text = order.to_string();

@@ -28,15 +28,18 @@
 pub use glam;
 
 pub mod batch;
+pub mod drift;
 pub mod error;
 pub mod euler;
 pub mod interp;
+pub mod matrix;
 pub mod quat;
 pub mod trs;
-pub mod matrix;
-pub mod drift;
 
 pub use error::{Error, Result};
+
+#[cfg(all(test, target_family = "wasm"))]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
 /// The README's Rust example, compiled and run by `cargo test` so that it stays true.
 #[doc = include_str!("../../../README.md")]

@@ -197,7 +197,17 @@ fn matrix_quat_matrix_within_2e_6_including_near_180_degrees() {
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn slerp_within_1e_6_rad_for_nearly_identical_and_nearly_opposite_inputs() {
     let mut rng = Rng::new(6);
-    let deltas = [0.0, 1e-7, 1e-6, 1e-5, 1e-3, 0.1, 1.0, 3.0, 3.14159];
+    let deltas = [
+        0.0,
+        1e-7,
+        1e-6,
+        1e-5,
+        1e-3,
+        0.1,
+        1.0,
+        3.0,
+        std::f64::consts::PI - 2.65e-6,
+    ];
     for &delta in &deltas {
         for _ in 0..40 {
             let a = rng.rotation();

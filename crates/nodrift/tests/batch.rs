@@ -29,6 +29,19 @@ impl Rng {
     }
 }
 
+/// Equal to within a few f32 ulps (the kernels write the math out in glam's scalar order; the
+/// SIMD backends of glam may round in another order).
+#[track_caller]
+fn assert_close(got: &[f32], expected: &[f32]) {
+    assert_eq!(got.len(), expected.len());
+    for (g, e) in got.iter().zip(expected) {
+        assert!(
+            (g - e).abs() <= 4.0 * f32::EPSILON * e.abs().max(1.0),
+            "{got:?} vs {expected:?}"
+        );
+    }
+}
+
 fn flat<const N: usize>(items: impl IntoIterator<Item = [f32; N]>) -> Vec<f32> {
     items.into_iter().flatten().collect()
 }
@@ -51,7 +64,7 @@ fn compose_trs_matches_glam_per_element() {
     .unwrap();
     for i in 0..n {
         let m = Mat4::from_scale_rotation_translation(s[i], r[i], t[i]);
-        assert_eq!(&out[16 * i..16 * i + 16], &m.to_cols_array(), "element {i}");
+        assert_close(&out[16 * i..16 * i + 16], &m.to_cols_array());
     }
 }
 
@@ -69,23 +82,31 @@ fn quat_kernels_match_per_element() {
     let mut out = vec![0.0; 4 * n];
     batch::mul_quats(&fa, &fb, &mut out).unwrap();
     for i in 0..n {
-        assert_eq!(&out[4 * i..4 * i + 4], &quat::mul(a[i], b[i]).to_array());
+        assert_close(&out[4 * i..4 * i + 4], &quat::mul(a[i], b[i]).to_array());
     }
 
+    // The batch slerp evaluates the weights by polynomials: within 1e-6 rad of the f64 slerp.
     batch::slerp_quats(&fa, &fb, 0.3, &mut out).unwrap();
     for i in 0..n {
-        assert_eq!(&out[4 * i..4 * i + 4], &interp::slerp(a[i], b[i], 0.3).unwrap().to_array());
+        let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
+        assert!(quat::angle_between(got, interp::slerp(a[i], b[i], 0.3).unwrap()).unwrap() < 1e-6);
     }
 
     batch::slerp_quats_each(&fa, &fb, &ts, &mut out).unwrap();
     for i in 0..n {
-        assert_eq!(&out[4 * i..4 * i + 4], &interp::slerp(a[i], b[i], ts[i]).unwrap().to_array());
+        let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
+        assert!(
+            quat::angle_between(got, interp::slerp(a[i], b[i], ts[i]).unwrap()).unwrap() < 1e-6
+        );
     }
 
     let scaled: Vec<f32> = fa.iter().map(|v| v * 3.0).collect();
     batch::normalize_quats(&scaled, &mut out).unwrap();
     for i in 0..n {
-        assert_eq!(&out[4 * i..4 * i + 4], &quat::normalize(a[i] * 3.0).unwrap().to_array());
+        assert_eq!(
+            &out[4 * i..4 * i + 4],
+            &quat::normalize(a[i] * 3.0).unwrap().to_array()
+        );
     }
 
     let v: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
@@ -94,8 +115,62 @@ fn quat_kernels_match_per_element() {
     for i in 0..n {
         let expected = quat::rotate_vec3(a[i], v[i]).unwrap();
         let got = Vec3::from_slice(&out3[3 * i..3 * i + 3]);
-        assert!((got - expected).length() < 1e-5, "element {i}: {got} vs {expected}");
+        assert!(
+            (got - expected).length() < 1e-5,
+            "element {i}: {got} vs {expected}"
+        );
     }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn batch_slerp_is_within_1e_6_rad_of_the_f64_slerp_everywhere() {
+    let mut rng = Rng(17);
+    let mut worst = 0.0f32;
+    let mut a = Vec::new();
+    let mut b = Vec::new();
+    for i in 0..3000 {
+        let q = rng.quat();
+        let axis = rng.vec3().normalize();
+        // Random pairs, nearly identical ones (down to 1e-7 rad), nearly opposite ones (q vs
+        // about -q, the same rotation), and rotations nearly 180 degrees apart.
+        let tiny = 10f32.powf(-7.0 * (rng.f() * 0.5 + 0.5));
+        let r = match i % 4 {
+            0 => rng.quat(),
+            1 => q * Quat::from_axis_angle(axis, tiny),
+            2 => -(q * Quat::from_axis_angle(axis, tiny)),
+            _ => q * Quat::from_axis_angle(axis, core::f32::consts::PI - tiny),
+        };
+        a.extend(q.to_array());
+        b.extend(r.to_array());
+    }
+    // Scaled inputs are normalized first.
+    a[0..4].iter_mut().for_each(|v| *v *= 3.0);
+    let mut out = vec![0.0; a.len()];
+    for t in [0.0, 1e-3, 0.25, 0.5, 0.8, 1.0] {
+        batch::slerp_quats(&a, &b, t, &mut out).unwrap();
+        for i in 0..a.len() / 4 {
+            let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
+            let exact = interp::slerp(
+                Quat::from_slice(&a[4 * i..]),
+                Quat::from_slice(&b[4 * i..]),
+                t,
+            )
+            .unwrap();
+            let e = quat::angle_between(got, exact).unwrap();
+            assert!(e < 1e-6, "pair {i} t {t}: {got} vs {exact} ({e:e} rad)");
+            worst = worst.max(e);
+            assert!((got.length() - 1.0).abs() < 1e-6);
+        }
+    }
+    println!("batch slerp: worst {worst:e} rad against the f64 slerp");
+    assert!(worst < 1e-6, "worst {worst:e} rad");
+    // Outside [0, 1] and for zero inputs the f64 path is used.
+    batch::slerp_quats(&a[..4], &b[..4], 1.5, &mut out[..4]).unwrap();
+    let exact = interp::slerp(Quat::from_slice(&a), Quat::from_slice(&b), 1.5).unwrap();
+    assert!(quat::angle_between(Quat::from_slice(&out), exact).unwrap() < 1e-6);
+    let e = batch::slerp_quats(&[0.0; 4], &b[..4], 0.5, &mut out[..4]).unwrap_err();
+    assert_eq!(e, Error::ZeroLength { arg: "a" });
 }
 
 #[cfg_attr(not(target_family = "wasm"), test)]
@@ -108,10 +183,14 @@ fn mat4_kernels_match_glam() {
         .collect();
     let (a, b) = ms.split_at(n);
     let mut out = vec![0.0; 16 * n];
-    batch::mul_mat4s(&flat(a.iter().map(Mat4::to_cols_array)), &flat(b.iter().map(Mat4::to_cols_array)), &mut out)
-        .unwrap();
+    batch::mul_mat4s(
+        &flat(a.iter().map(Mat4::to_cols_array)),
+        &flat(b.iter().map(Mat4::to_cols_array)),
+        &mut out,
+    )
+    .unwrap();
     for i in 0..n {
-        assert_eq!(&out[16 * i..16 * i + 16], &(a[i] * b[i]).to_cols_array());
+        assert_close(&out[16 * i..16 * i + 16], &(a[i] * b[i]).to_cols_array());
     }
 
     let points: Vec<Vec3> = (0..n).map(|_| rng.vec3()).collect();
@@ -119,17 +198,35 @@ fn mat4_kernels_match_glam() {
     let mut out3 = vec![0.0; 3 * n];
     batch::transform_points(&a[0].to_cols_array(), &fp, &mut out3).unwrap();
     for (i, p) in points.iter().enumerate() {
-        assert_eq!(&out3[3 * i..3 * i + 3], &a[0].transform_point3(*p).to_array());
+        assert_eq!(
+            &out3[3 * i..3 * i + 3],
+            &a[0].transform_point3(*p).to_array()
+        );
     }
     // A projective matrix divides by w, like gl-matrix and three.js.
     // A perspective projection (OpenGL style, fov 1 rad, aspect 1.5, near 0.1, far 100).
     let f = 1.0 / 0.5f32.tan();
     let proj = Mat4::from_cols_array(&[
-        f / 1.5, 0.0, 0.0, 0.0, 0.0, f, 0.0, 0.0, 0.0, 0.0, -100.1 / 99.9, -1.0, 0.0, 0.0, -20.0 / 99.9, 0.0,
+        f / 1.5,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        f,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        -100.1 / 99.9,
+        -1.0,
+        0.0,
+        0.0,
+        -20.0 / 99.9,
+        0.0,
     ]);
     batch::transform_points(&proj.to_cols_array(), &fp, &mut out3).unwrap();
     for (i, p) in points.iter().enumerate() {
-        assert_eq!(&out3[3 * i..3 * i + 3], &proj.project_point3(*p).to_array());
+        assert_close(&out3[3 * i..3 * i + 3], &proj.project_point3(*p).to_array());
     }
 }
 
@@ -147,8 +244,16 @@ fn euler_kernels_match_per_element_for_all_orders() {
         for i in 0..n {
             let a = &angles[3 * i..3 * i + 3];
             let q = euler::from_euler(order, a[0], a[1], a[2]);
-            assert_eq!(&quats[4 * i..4 * i + 4], &q.to_array(), "{order} element {i}");
-            assert_eq!(&back[3 * i..3 * i + 3], &euler::to_euler(order, q).unwrap(), "{order} element {i}");
+            assert_eq!(
+                &quats[4 * i..4 * i + 4],
+                &q.to_array(),
+                "{order} element {i}"
+            );
+            assert_eq!(
+                &back[3 * i..3 * i + 3],
+                &euler::to_euler(order, q).unwrap(),
+                "{order} element {i}"
+            );
         }
     }
 }
@@ -160,19 +265,63 @@ fn wrong_lengths_are_errors_naming_the_argument_and_leave_out_untouched() {
     let mut out = [7.0; 32];
 
     let e = batch::compose_trs(&[0.0; 6], &q2[..7], &[1.0; 6], &mut out).unwrap_err();
-    assert!(matches!(e, Error::OutOfRange { arg: "rotations", .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            Error::OutOfRange {
+                arg: "rotations",
+                ..
+            }
+        ),
+        "{e}"
+    );
     let e = batch::compose_trs(&[0.0; 5], &q2, &[1.0; 6], &mut out).unwrap_err();
-    assert_eq!(e, Error::WrongLength { arg: "translations", expected: 6, given: 5 });
+    assert_eq!(
+        e,
+        Error::WrongLength {
+            arg: "translations",
+            expected: 6,
+            given: 5
+        }
+    );
     let e = batch::compose_trs(&[0.0; 6], &q2, &[1.0; 6], &mut out[..31]).unwrap_err();
-    assert_eq!(e, Error::WrongLength { arg: "out", expected: 32, given: 31 });
+    assert_eq!(
+        e,
+        Error::WrongLength {
+            arg: "out",
+            expected: 32,
+            given: 31
+        }
+    );
     assert!(out.iter().all(|v| *v == 7.0));
 
     let e = batch::mul_quats(&q2, &q2[..4], &mut out[..8]).unwrap_err();
-    assert_eq!(e, Error::WrongLength { arg: "b", expected: 8, given: 4 });
+    assert_eq!(
+        e,
+        Error::WrongLength {
+            arg: "b",
+            expected: 8,
+            given: 4
+        }
+    );
     let e = batch::slerp_quats_each(&q2, &q2, &[0.5], &mut out[..8]).unwrap_err();
-    assert_eq!(e, Error::WrongLength { arg: "t", expected: 2, given: 1 });
+    assert_eq!(
+        e,
+        Error::WrongLength {
+            arg: "t",
+            expected: 2,
+            given: 1
+        }
+    );
     let e = batch::transform_points(&[0.0; 15], &[0.0; 3], &mut out[..3]).unwrap_err();
-    assert_eq!(e, Error::WrongLength { arg: "matrix", expected: 16, given: 15 });
+    assert_eq!(
+        e,
+        Error::WrongLength {
+            arg: "matrix",
+            expected: 16,
+            given: 15
+        }
+    );
     let e = batch::from_euler(EulerOrder::ALL[0], &[0.0; 4], &mut out[..4]).unwrap_err();
     assert!(matches!(e, Error::OutOfRange { arg: "angles", .. }), "{e}");
     assert!(e.to_string().contains("multiple of 3"), "{e}");

@@ -2,7 +2,7 @@
 //! singular angles, tiny and huge magnitudes) besides uniform random floats. Native only:
 //! proptest's runner is not built for the browser; the browser runs `accuracy.rs` and `edges.rs`.
 #![cfg(not(target_family = "wasm"))]
-#![allow(missing_docs)]
+#![allow(missing_docs, clippy::unwrap_used)]
 
 mod reference;
 

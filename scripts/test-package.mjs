@@ -1,0 +1,102 @@
+// The tests of the npm package `nodrift` (run by `npm test`, or alone: `node scripts/test-package.mjs`):
+//
+//   1. build the package (skipped when dist/ is up to date), and check the .wasm size budget
+//   2. wasm-pack test of crates/nodrift-wasm in headless Chromium (asserts tests ran)
+//   3. node --test tests/js/*.test.mjs against the built package
+//   4. tsc --noEmit of the typed example tests/types/example.ts
+//   5. npm pack, and the packed package installed into tests/vite-app: `vite build`
+//   6. the plain page (tests/browser) and the Vite build, loaded in headless Chromium
+import { existsSync, mkdirSync, readdirSync, rmSync } from "node:fs";
+import { join } from "node:path";
+import { serve } from "./serve.mjs";
+import { chromedriver, chromium, chromiumArgs, fail, root, run, runCapture } from "./lib.mjs";
+
+const started = Date.now();
+const step = (what) => console.log(`\n== test-package: ${what}`);
+
+step("build");
+run("node", ["scripts/build-package.mjs", "--if-stale"]);
+
+step("size budget of the .wasm");
+run("node", ["scripts/size.mjs", "--check"]);
+
+step("bindings in headless Chromium");
+{
+  const out = runCapture("wasm-pack", [
+    "test", "--headless", "--chrome", "--chromedriver", chromedriver, "--mode", "no-install", "crates/nodrift-wasm",
+  ], { env: { ...process.env, WASM_BINDGEN_USE_BROWSER: "1", CHROMEDRIVER: chromedriver } });
+  const ran = [...out.matchAll(/test result: ok\. (\d+) passed/g)].reduce((a, m) => a + Number(m[1]), 0);
+  if (ran === 0) fail("no wasm-bindgen test ran in the browser for crates/nodrift-wasm");
+  console.log(`test-package: ${ran} binding tests passed in headless Chromium`);
+}
+
+step("JS tests of the built package (node --test)");
+{
+  const files = readdirSync(join(root, "tests", "js")).filter((f) => f.endsWith(".test.mjs")).map((f) => join("tests", "js", f));
+  const out = runCapture("node", ["--test", "--test-reporter=spec", ...files]);
+  const pass = Number(out.match(/ℹ pass (\d+)/)?.[1] ?? 0);
+  if (pass === 0) fail("no JS test ran");
+  console.log(`test-package: ${pass} JS tests passed`);
+}
+
+step("TypeScript: tsc --noEmit of tests/types/example.ts");
+run(join(root, "node_modules", ".bin", "tsc"), ["--noEmit", "-p", "tests/types"]);
+
+step("npm pack, installed into tests/vite-app, vite build");
+const packDir = join(process.env.CARGO_TARGET_DIR ?? join(root, "target"), "nodrift-pack");
+rmSync(packDir, { recursive: true, force: true });
+mkdirSync(packDir, { recursive: true });
+const packed = JSON.parse(runCapture("npm", ["pack", "--json", "--pack-destination", packDir]).replace(/^[^[]*/s, ""));
+const shipped = packed[0].files.map((f) => f.path).sort();
+console.log(`test-package: the package ships ${shipped.join(", ")}`);
+for (const f of ["package.json", "dist/nodrift.js", "dist/nodrift.d.ts", "dist/nodrift_bg.js", "dist/nodrift_bg.wasm"]) {
+  if (!shipped.includes(f)) fail(`the packed package lacks ${f}`);
+}
+const stray = shipped.filter((f) => !/^(package\.json|README\.md|LICENSE.*|dist\/.*)$/.test(f));
+if (stray.length) fail(`the packed package ships files it should not: ${stray.join(", ")}`);
+const installed = join(root, "tests", "vite-app", "node_modules", "nodrift");
+rmSync(installed, { recursive: true, force: true });
+mkdirSync(installed, { recursive: true });
+run("tar", ["-xzf", join(packDir, packed[0].filename), "-C", installed, "--strip-components=1"]);
+run(join(root, "node_modules", ".bin", "vite"), ["build", "tests/vite-app"]);
+const assets = readdirSync(join(root, "tests", "vite-app", "dist", "assets"));
+if (!assets.some((f) => f.endsWith(".wasm"))) fail(`vite build emitted no .wasm asset: ${assets.join(", ")}`);
+
+step("the plain page and the Vite build in headless Chromium");
+{
+  const { chromium: pw } = await import("playwright-core");
+  if (!existsSync(chromium)) fail(`Chromium not found at ${chromium}: run \`npm run setup\``);
+  const browser = await pw.launch({ executablePath: chromium, args: chromiumArgs });
+  try {
+    for (const [name, dir, path] of [
+      ["plain page", root, "/tests/browser/index.html"],
+      ["Vite build", join(root, "tests", "vite-app", "dist"), "/index.html"],
+    ]) {
+      const { server, url } = await serve(dir);
+      try {
+        const page = await browser.newPage();
+        const problems = [];
+        page.on("console", (m) => m.type() === "error" || m.type() === "warning" ? problems.push(`${m.type()}: ${m.text()}`) : 0);
+        page.on("pageerror", (e) => problems.push(`pageerror: ${e.message}`));
+        const wasmTypes = [];
+        page.on("response", (r) => r.url().endsWith(".wasm") && wasmTypes.push(r.headers()["content-type"]));
+        await page.goto(new URL(path, url).href);
+        await page.waitForFunction(() => window.__result || window.__error, null, { timeout: 30000 });
+        const { result, error } = await page.evaluate(() => ({ result: window.__result, error: window.__error }));
+        await page.close();
+        if (error) fail(`${name}: ${error}`);
+        const failed = Object.entries(result).filter(([, ok]) => ok !== true).map(([k]) => k);
+        if (failed.length) fail(`${name}: checks failed: ${failed.join(", ")} (${JSON.stringify(result)})`);
+        if (problems.length) fail(`${name}: console errors or warnings:\n${problems.join("\n")}`);
+        if (wasmTypes.length !== 1 || wasmTypes[0] !== "application/wasm") fail(`${name}: the .wasm was fetched ${wasmTypes.length} times (${wasmTypes})`);
+        console.log(`test-package: ${name}: ${Object.keys(result).length} checks passed in Chromium`);
+      } finally {
+        server.close();
+      }
+    }
+  } finally {
+    await browser.close();
+  }
+}
+
+console.log(`\ntest-package: all passed in ${((Date.now() - started) / 1000).toFixed(0)} s`);
