@@ -17,38 +17,13 @@ fn to_js(func: &str, e: nodrift::Error) -> JsError {
     fail(func, &message(&e))
 }
 
-/// The `Display` text of a core error, with its numbers formatted by JS.
-///
-/// Rust's float formatting (`{:e}` in the core's messages) would add about 10 KiB gzip to the
-/// module, so the bindings format the message themselves; `tests/web.rs` checks that the
-/// text matches the core's `Display` for every variant. (The Euler order is quoted as is, not
-/// `{:?}`-escaped, which only differs for orders with quotes or control characters.)
+/// The `Display` text of a core error, with its numbers formatted by JS (see
+/// [`nodrift::Error::write_message`]: Rust's float formatting would add about 10 KiB gzip).
 pub(crate) fn message(e: &nodrift::Error) -> String {
-    use nodrift::Error as E;
-    match e {
-        E::NonFinite { arg } => format!("`{arg}` contains NaN or infinity"),
-        E::ZeroLength { arg } => format!("`{arg}` has zero length, no direction"),
-        E::UnknownEulerOrder { given } => format!(
-            "unknown Euler order \"{given}\": expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ, optionally with the suffix \"-ext\" for extrinsic"
-        ),
-        E::SingularMatrix { determinant } => format!(
-            "matrix is singular (determinant of the 3x3 part is {}): it has no rotation and scale",
-            sci(*determinant)
-        ),
-        E::Reflection { determinant } => format!(
-            "matrix is a reflection (determinant {} < 0): no rotation equals it; decompose it into a transform with a negative scale instead",
-            sci(*determinant)
-        ),
-        E::ProjectiveMatrix => {
-            "matrix is projective (bottom row is not 0 0 0 1): it is not a translation, rotation and scale".into()
-        }
-        E::ShearedMatrix { shear } => format!(
-            "matrix has shear (largest |cos| between axes is {}): it is not a translation, rotation and scale; use decompose_polar for the nearest one",
-            sci(*shear)
-        ),
-        E::OutOfRange { arg, expected } => format!("`{arg}` is out of range: expected {expected}"),
-        E::WrongLength { arg, expected, given } => format!("`{arg}` has length {given}, expected {expected}"),
-    }
+    let mut out = String::new();
+    // Writing into a String cannot fail.
+    let _ = e.write_message(&mut out, &sci);
+    out
 }
 
 /// A JS `Error` with `func: message`.

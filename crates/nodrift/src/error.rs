@@ -58,42 +58,59 @@ pub enum Error {
     },
 }
 
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Error {
+    /// Writes the message, with the numbers it contains formatted by `number`.
+    ///
+    /// [`Display`](fmt::Display) formats them with Rust's `{:e}`. The wasm bindings pass
+    /// JavaScript's number formatting instead, which keeps Rust's float formatting code (about
+    /// 10 KiB gzip) out of the module while the words stay defined here, once.
+    ///
+    /// # Errors
+    ///
+    /// Only those of `out`.
+    pub fn write_message(
+        &self,
+        out: &mut dyn fmt::Write,
+        number: &dyn Fn(f32) -> String,
+    ) -> fmt::Result {
         match self {
-            Self::NonFinite { arg } => write!(f, "`{arg}` contains NaN or infinity"),
-            Self::ZeroLength { arg } => write!(f, "`{arg}` has zero length, no direction"),
+            Self::NonFinite { arg } => write!(out, "`{arg}` contains NaN or infinity"),
+            Self::ZeroLength { arg } => write!(out, "`{arg}` has zero length, no direction"),
             Self::UnknownEulerOrder { given } => write!(
-                f,
-                "unknown Euler order {given:?}: expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ, optionally with the suffix \"-ext\" for extrinsic"
+                out,
+                "unknown Euler order \"{given}\": expected one of XYZ XZY YXZ YZX ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ, optionally with the suffix \"-ext\" for extrinsic"
             ),
             Self::SingularMatrix { determinant } => write!(
-                f,
-                "matrix is singular (determinant of the 3x3 part is {determinant:e}): it has no rotation and scale"
+                out,
+                "matrix is singular (determinant of the 3x3 part is {}): it has no rotation and scale",
+                number(*determinant)
             ),
             Self::Reflection { determinant } => write!(
-                f,
-                "matrix is a reflection (determinant {determinant:e} < 0): no rotation equals it; decompose it into a transform with a negative scale instead"
+                out,
+                "matrix is a reflection (determinant {} < 0): no rotation equals it; decompose it into a transform with a negative scale instead",
+                number(*determinant)
             ),
-            Self::ProjectiveMatrix => write!(
-                f,
-                "matrix is projective (bottom row is not 0 0 0 1): it is not a translation, rotation and scale"
+            Self::ProjectiveMatrix => out.write_str(
+                "matrix is projective (bottom row is not 0 0 0 1): it is not a translation, rotation and scale",
             ),
             Self::ShearedMatrix { shear } => write!(
-                f,
-                "matrix has shear (largest |cos| between axes is {shear:e}): it is not a translation, rotation and scale; use decompose_polar for the nearest one"
+                out,
+                "matrix has shear (largest |cos| between axes is {}): it is not a translation, rotation and scale; use decompose_polar for the nearest one",
+                number(*shear)
             ),
             Self::OutOfRange { arg, expected } => {
-                write!(f, "`{arg}` is out of range: expected {expected}")
+                write!(out, "`{arg}` is out of range: expected {expected}")
             }
-            Self::WrongLength {
-                arg,
-                expected,
-                given,
-            } => {
-                write!(f, "`{arg}` has length {given}, expected {expected}")
+            Self::WrongLength { arg, expected, given } => {
+                write!(out, "`{arg}` has length {given}, expected {expected}")
             }
         }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write_message(f, &|x| format!("{x:e}"))
     }
 }
 
