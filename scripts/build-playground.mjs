@@ -18,10 +18,14 @@ export function buildPlayground({ opt = true } = {}) {
   const targetDir = process.env.CARGO_TARGET_DIR
     ? (isAbsolute(process.env.CARGO_TARGET_DIR) ? process.env.CARGO_TARGET_DIR : join(root, process.env.CARGO_TARGET_DIR))
     : join(root, "target");
+  // WebAssembly SIMD (every current browser has it): egui's glyph rasterizer (vello_cpu, via
+  // fearless_simd) otherwise compiles a scalar fallback of every 16-lane operation, which
+  // alone was 2.8 MB of the 6.8 MB of code.
+  const rustflags = `${process.env.RUSTFLAGS ?? ""} -C target-feature=+simd128`.trim();
   run("cargo", [
     "build", "--lib", "-p", "nodrift-playground",
     "--target", "wasm32-unknown-unknown", "--profile", "wasm-release",
-  ]);
+  ], { env: { ...process.env, RUSTFLAGS: rustflags } });
   const built = join(targetDir, "wasm32-unknown-unknown", "wasm-release", "nodrift_playground.wasm");
   if (!existsSync(built)) fail(`cargo did not produce ${built}`);
 
@@ -38,7 +42,7 @@ export function buildPlayground({ opt = true } = {}) {
     run(wasmOpt, [
       "-Oz", "--strip-debug", "--strip-producers",
       "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext",
-      "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue",
+      "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue", "--enable-simd",
       wasm, "-o", tmp,
     ]);
     rmSync(wasm);

@@ -19,7 +19,6 @@ if (!existsSync(join(pkgDir, wasmName))) fail("web/pkg has no build: run without
 
 const { chromium } = await import("playwright-core");
 const { server, url } = await serve(join(root, "web"), 0);
-const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
 
 const dir = join(root, "tests", "e2e");
 const tests = [];
@@ -33,6 +32,9 @@ let failed = 0;
 const failures = [];
 for (const t of tests) {
   if (filter && !t.name.includes(filter)) continue;
+  // A browser per test: with one browser for all, it crashed partway here (software GL, many
+  // WebGL contexts); this way a crash or a stuck page cannot take the next tests with it.
+  const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
   const context = await browser.newContext({ viewport: { width: 1400, height: 900 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const errors = [];
@@ -53,10 +55,9 @@ for (const t of tests) {
     failures.push(t.name);
     console.log(`  FAIL  ${t.name}\n        ${String(e?.message ?? e).split("\n").join("\n        ")}`);
   } finally {
-    await context.close();
+    await browser.close().catch(() => {});
   }
 }
-await browser.close();
 server.close();
 
 console.log(`\nplayground e2e: ${passed} passed, ${failed} failed`);

@@ -2,11 +2,23 @@
 // (`window.__nodrift`), pixel statistics of screenshots (decoded in the page, no npm deps),
 // and clicking widgets at the positions the app publishes.
 
-/** Loads `url` and waits until the app has drawn `minFrames` frames. */
-export async function open(page, url, { minFrames = 8, timeout = 60_000 } = {}) {
+/** Loads `url` and waits until the app has drawn `minFrames` frames and the overlay is gone. */
+export async function open(page, url, { minFrames = 6, timeout = 60_000 } = {}) {
   await page.goto(url);
-  await waitHook(page, (h) => h.frames >= minFrames, { timeout });
+  await waitHook(page, (h) => h.frames >= minFrames, { timeout, what: `${minFrames} frames after load` });
+  await page.waitForFunction(() => document.getElementById("status")?.classList.contains("hidden"), null, { timeout });
   return hook(page);
+}
+
+let pokes = 0;
+/**
+ * egui repaints only when something changes: a view that is not animating draws no new
+ * frames. Moving the mouse by a pixel in an empty corner of the canvas makes it repaint.
+ */
+async function poke(page) {
+  pokes++;
+  const vp = page.viewportSize();
+  if (vp) await page.mouse.move(vp.width - 4 - (pokes % 2), vp.height - 4);
 }
 
 /** The current hook object (a plain copy). */
@@ -23,6 +35,7 @@ export async function waitHook(page, pred, { timeout = 20_000, what = "condition
     if (last && pred(last)) return last;
     const err = await page.evaluate(() => window.__nodriftError ?? null);
     if (err) throw new Error(`page shows an error: ${err}`);
+    await poke(page);
     await page.waitForTimeout(100);
   }
   throw new Error(`timed out after ${timeout} ms waiting for ${what}; last hook: ${JSON.stringify(last)?.slice(0, 400)}`);

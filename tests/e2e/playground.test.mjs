@@ -19,7 +19,7 @@ for (const tab of TABS) {
     const h = await open(page, `${url}#${tab}`);
     assert(h.tab === tab, `hook.tab is ${h.tab}, expected ${tab}`);
     assert(h.has3d, "3D renderer missing");
-    assert(/WebGL2|WebGPU/.test(h.backend), `backend ${h.backend}`);
+    assert(h.backend === "WebGL2", `backend ${h.backend}`);
     await frames(page, 5);
     const png = await shot(page);
     const whole = await pixelStats(page, png);
@@ -174,7 +174,7 @@ test("loading indicator is shown while the wasm downloads", async ({ page, url }
   await waitHook(page, (h) => h.frames > 2, { timeout: 60_000, what: "start after slow download" });
 });
 
-test("without WebGPU and WebGL2 the page says so instead of a blank canvas", async ({ page, url }) => {
+test("without WebGL2 (and WebGPU) the page says so instead of a blank canvas", async ({ page, url }) => {
   await page.addInitScript(() => {
     Object.defineProperty(navigator, "gpu", { value: undefined });
     const orig = HTMLCanvasElement.prototype.getContext;
@@ -185,5 +185,5 @@ test("without WebGPU and WebGL2 the page says so instead of a blank canvas", asy
   await page.goto(`${url}#drift`);
   await page.waitForFunction(() => window.__nodriftError, null, { timeout: 10_000 });
   const text = await page.locator("#status").innerText();
-  assert(/No WebGPU or WebGL2/.test(text), `message: ${text}`);
+  assert(/No WebGL2/.test(text), `message: ${text}`);
 });

@@ -3,7 +3,9 @@
 use eframe::egui;
 
 use crate::route::{Params, Route, Tab};
-use crate::views::{conversions::ConversionsView, drift::DriftView, gimbal::GimbalView, interp::InterpView};
+use crate::views::{
+    conversions::ConversionsView, drift::DriftView, gimbal::GimbalView, interp::InterpView,
+};
 
 /// Named screen rectangles of widgets, published for the end-to-end tests.
 #[derive(Default)]
@@ -43,10 +45,18 @@ impl Stats {
         self.frames += 1;
         let ms = dt * 1000.0;
         let k = 0.1;
-        self.interval_ms = if self.frames <= 2 { ms } else { self.interval_ms + (ms - self.interval_ms) * k };
+        self.interval_ms = if self.frames <= 2 {
+            ms
+        } else {
+            self.interval_ms + (ms - self.interval_ms) * k
+        };
         if let Some(cpu) = cpu {
             let cpu = cpu * 1000.0;
-            self.cpu_ms = if self.frames <= 2 { cpu } else { self.cpu_ms + (cpu - self.cpu_ms) * k };
+            self.cpu_ms = if self.frames <= 2 {
+                cpu
+            } else {
+                self.cpu_ms + (cpu - self.cpu_ms) * k
+            };
         }
         self.window.push(ms);
         if self.window.len() > 120 {
@@ -95,9 +105,11 @@ impl PlaygroundApp {
         } else {
             false
         };
-        let mut visuals = egui::Visuals::dark();
-        visuals.panel_fill = egui::Color32::from_rgb(16, 18, 22);
-        cc.egui_ctx.set_visuals(visuals);
+        crate::fonts::install(&cc.egui_ctx);
+        cc.egui_ctx.set_theme(egui::Theme::Dark);
+        cc.egui_ctx.style_mut_of(egui::Theme::Dark, |style| {
+            style.visuals.panel_fill = egui::Color32::from_rgb(16, 18, 22);
+        });
         let mut app = Self {
             tab: Tab::Drift,
             drift: DriftView::default(),
@@ -112,6 +124,7 @@ impl PlaygroundApp {
             widgets: Widgets::default(),
         };
         app.apply_hash(initial_hash);
+        app.last_hash = initial_hash.to_owned();
         app
     }
 
@@ -124,7 +137,6 @@ impl PlaygroundApp {
             Tab::Interpolation => self.interp.apply(&route.params),
             Tab::Conversions => self.conversions.apply(&route.params),
         }
-        self.last_hash = self.current_route().format();
     }
 
     fn current_route(&self) -> Route {
@@ -134,27 +146,39 @@ impl PlaygroundApp {
             Tab::Interpolation => self.interp.params(),
             Tab::Conversions => self.conversions.params(),
         };
-        Route { tab: self.tab, params }
+        Route {
+            tab: self.tab,
+            params,
+        }
     }
 
     /// Keeps the URL hash and the app in step: an edited hash (or back/forward) is applied,
-    /// and the app's state is written back (at most a few times a second while dragging).
+    /// and the app's state is written back (at most a few times a second).
     fn sync_hash(&mut self, ctx: &egui::Context) {
-        let Some(location_hash) = crate::platform::read_hash() else { return };
+        let Some(location_hash) = crate::platform::read_hash() else {
+            return;
+        };
         let ours = self.current_route().format();
-        if location_hash != self.last_hash && location_hash != ours && !location_hash.is_empty() {
-            self.apply_hash(&location_hash);
+        if location_hash != self.last_hash {
+            // Edited by hand, a link, or back/forward: apply it, then show the canonical form.
+            if location_hash != ours {
+                self.apply_hash(&location_hash);
+            }
+            let canonical = self.current_route().format();
+            crate::platform::write_hash(&canonical);
+            self.last_hash = canonical;
             return;
         }
         if ours != self.last_hash {
+            // At most a few writes a second (while dragging or animating the state changes
+            // every frame; browsers throttle history updates, and they are not free).
             let now = ctx.input(|i| i.time);
-            let dragging = ctx.input(|i| i.pointer.any_down());
-            if !dragging || now - self.hash_written_at > 0.5 {
+            if now - self.hash_written_at > 0.3 {
                 crate::platform::write_hash(&ours);
                 self.last_hash = ours;
                 self.hash_written_at = now;
             } else {
-                ctx.request_repaint_after_secs(0.5);
+                ctx.request_repaint_after_secs(0.3);
             }
         }
     }
@@ -188,7 +212,12 @@ impl PlaygroundApp {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        let keys = [egui::Key::Num1, egui::Key::Num2, egui::Key::Num3, egui::Key::Num4];
+        let keys = [
+            egui::Key::Num1,
+            egui::Key::Num2,
+            egui::Key::Num3,
+            egui::Key::Num4,
+        ];
         for (key, tab) in keys.into_iter().zip(Tab::ALL) {
             if ctx.input(|i| i.key_pressed(key)) {
                 self.tab = tab;
@@ -235,9 +264,17 @@ impl eframe::App for PlaygroundApp {
         });
         egui::CentralPanel::default_margins().show(ui, |ui| {
             if !self.has_3d {
-                ui.colored_label(egui::Color32::LIGHT_RED, "3D rendering is unavailable (no wgpu render state).");
+                ui.colored_label(
+                    egui::Color32::LIGHT_RED,
+                    "3D rendering is unavailable (no wgpu render state).",
+                );
             }
-            let mut f = Frame { has_3d: self.has_3d, widgets: &mut self.widgets, dt, now_ms: crate::platform::now_ms };
+            let mut f = Frame {
+                has_3d: self.has_3d,
+                widgets: &mut self.widgets,
+                dt,
+                now_ms: crate::platform::now_ms,
+            };
             let animating = match self.tab {
                 Tab::Drift => self.drift.ui(ui, &mut f),
                 Tab::Gimbal => self.gimbal.ui(ui, &mut f),

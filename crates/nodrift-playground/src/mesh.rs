@@ -23,7 +23,11 @@ impl Vertex {
     /// A vertex from vectors.
     #[must_use]
     pub fn new(pos: Vec3, normal: Vec3, color: [f32; 3]) -> Self {
-        Self { pos: pos.to_array(), normal: normal.to_array(), color }
+        Self {
+            pos: pos.to_array(),
+            normal: normal.to_array(),
+            color,
+        }
     }
 }
 
@@ -48,25 +52,42 @@ impl Mesh {
         for c in corners {
             self.vertices.push(Vertex::new(c, normal, color));
         }
-        self.indices.extend_from_slice(&[b, b + 1, b + 2, b, b + 2, b + 3]);
+        self.indices
+            .extend_from_slice(&[b, b + 1, b + 2, b, b + 2, b + 3]);
     }
 
     /// An axis-aligned box.
     pub fn add_box(&mut self, center: Vec3, half: Vec3, color: [f32; 3]) {
-        let faces = [(Vec3::X, Vec3::Y, Vec3::Z), (Vec3::Y, Vec3::Z, Vec3::X), (Vec3::Z, Vec3::X, Vec3::Y)];
+        let faces = [
+            (Vec3::X, Vec3::Y, Vec3::Z),
+            (Vec3::Y, Vec3::Z, Vec3::X),
+            (Vec3::Z, Vec3::X, Vec3::Y),
+        ];
         for (n, u, v) in faces {
             for sign in [1.0, -1.0] {
                 let n = n * sign;
                 let (u, v) = if sign > 0.0 { (u, v) } else { (v, u) };
                 let c = center + n * half;
                 let (du, dv) = (u * half, v * half);
-                self.quad([c - du - dv, c + du - dv, c + du + dv, c - du + dv], n, color);
+                self.quad(
+                    [c - du - dv, c + du - dv, c + du + dv, c - du + dv],
+                    n,
+                    color,
+                );
             }
         }
     }
 
     /// A cylinder (or a cone when `r1 == 0`) from `a` to `b`, with caps.
-    pub fn add_frustum(&mut self, a: Vec3, b: Vec3, r0: f32, r1: f32, segments: u32, color: [f32; 3]) {
+    pub fn add_frustum(
+        &mut self,
+        a: Vec3,
+        b: Vec3,
+        r0: f32,
+        r1: f32,
+        segments: u32,
+        color: [f32; 3],
+    ) {
         let axis = (b - a).normalize_or_zero();
         if axis == Vec3::ZERO {
             return;
@@ -81,12 +102,15 @@ impl Mesh {
             let t = i as f32 / segments as f32 * TAU;
             let radial = x * t.cos() + y * t.sin();
             let normal = (radial + axis * slope).normalize();
-            self.vertices.push(Vertex::new(a + radial * r0, normal, color));
-            self.vertices.push(Vertex::new(b + radial * r1, normal, color));
+            self.vertices
+                .push(Vertex::new(a + radial * r0, normal, color));
+            self.vertices
+                .push(Vertex::new(b + radial * r1, normal, color));
         }
         for i in 0..segments {
             let k = base + i * 2;
-            self.indices.extend_from_slice(&[k, k + 2, k + 1, k + 1, k + 2, k + 3]);
+            self.indices
+                .extend_from_slice(&[k, k + 2, k + 1, k + 1, k + 2, k + 3]);
         }
         for (center, r, n) in [(a, r0, -axis), (b, r1, axis)] {
             if r <= 0.0 {
@@ -96,7 +120,11 @@ impl Mesh {
             self.vertices.push(Vertex::new(center, n, color));
             for i in 0..=segments {
                 let t = i as f32 / segments as f32 * TAU;
-                self.vertices.push(Vertex::new(center + (x * t.cos() + y * t.sin()) * r, n, color));
+                self.vertices.push(Vertex::new(
+                    center + (x * t.cos() + y * t.sin()) * r,
+                    n,
+                    color,
+                ));
             }
             for i in 0..segments {
                 self.indices.extend_from_slice(&[c, c + 1 + i, c + 2 + i]);
@@ -119,13 +147,21 @@ impl Mesh {
         for i in 0..rings {
             for j in 0..sectors {
                 let k = base + i * w + j;
-                self.indices.extend_from_slice(&[k, k + w, k + 1, k + 1, k + w, k + w + 1]);
+                self.indices
+                    .extend_from_slice(&[k, k + w, k + 1, k + 1, k + w, k + w + 1]);
             }
         }
     }
 
     /// A torus around the Z axis.
-    pub fn add_torus(&mut self, major: f32, minor: f32, segments: u32, sides: u32, color: [f32; 3]) {
+    pub fn add_torus(
+        &mut self,
+        major: f32,
+        minor: f32,
+        segments: u32,
+        sides: u32,
+        color: [f32; 3],
+    ) {
         let base = self.base();
         for i in 0..=segments {
             let u = i as f32 / segments as f32 * TAU;
@@ -133,14 +169,16 @@ impl Mesh {
             for j in 0..=sides {
                 let v = j as f32 / sides as f32 * TAU;
                 let n = radial * v.cos() + Vec3::Z * v.sin();
-                self.vertices.push(Vertex::new(radial * major + n * minor, n, color));
+                self.vertices
+                    .push(Vertex::new(radial * major + n * minor, n, color));
             }
         }
         let w = sides + 1;
         for i in 0..segments {
             for j in 0..sides {
                 let k = base + i * w + j;
-                self.indices.extend_from_slice(&[k, k + w, k + 1, k + 1, k + w, k + w + 1]);
+                self.indices
+                    .extend_from_slice(&[k, k + w, k + 1, k + 1, k + w, k + w + 1]);
             }
         }
     }
@@ -181,7 +219,8 @@ impl Mesh {
         for i in 0..points.len() as u32 - 1 {
             for j in 0..sides {
                 let k = base + i * w + j;
-                self.indices.extend_from_slice(&[k, k + w, k + 1, k + 1, k + w, k + w + 1]);
+                self.indices
+                    .extend_from_slice(&[k, k + w, k + 1, k + 1, k + w, k + w + 1]);
             }
         }
     }
@@ -210,11 +249,41 @@ fn plane(m: &mut Mesh) {
     let nose = [1.0, 0.55, 0.1];
     let wing = [0.62, 0.68, 0.78];
     let fin = [0.35, 0.55, 0.95];
-    m.add_frustum(Vec3::new(-0.75, 0.0, 0.0), Vec3::new(0.45, 0.0, 0.0), 0.09, 0.12, 20, body);
-    m.add_frustum(Vec3::new(0.45, 0.0, 0.0), Vec3::new(0.85, 0.0, 0.0), 0.12, 0.0, 20, nose);
+    m.add_frustum(
+        Vec3::new(-0.75, 0.0, 0.0),
+        Vec3::new(0.45, 0.0, 0.0),
+        0.09,
+        0.12,
+        20,
+        body,
+    );
+    m.add_frustum(
+        Vec3::new(0.45, 0.0, 0.0),
+        Vec3::new(0.85, 0.0, 0.0),
+        0.12,
+        0.0,
+        20,
+        nose,
+    );
     m.add_box(Vec3::new(0.05, 0.0, 0.0), Vec3::new(0.17, 0.62, 0.02), wing);
-    m.add_box(Vec3::new(0.05, 0.66, 0.0), Vec3::new(0.1, 0.05, 0.03), [0.95, 0.2, 0.2]);
-    m.add_box(Vec3::new(0.05, -0.66, 0.0), Vec3::new(0.1, 0.05, 0.03), [0.2, 0.9, 0.3]);
-    m.add_box(Vec3::new(-0.64, 0.0, 0.0), Vec3::new(0.09, 0.24, 0.015), wing);
-    m.add_box(Vec3::new(-0.64, 0.0, 0.14), Vec3::new(0.1, 0.015, 0.14), fin);
+    m.add_box(
+        Vec3::new(0.05, 0.66, 0.0),
+        Vec3::new(0.1, 0.05, 0.03),
+        [0.95, 0.2, 0.2],
+    );
+    m.add_box(
+        Vec3::new(0.05, -0.66, 0.0),
+        Vec3::new(0.1, 0.05, 0.03),
+        [0.2, 0.9, 0.3],
+    );
+    m.add_box(
+        Vec3::new(-0.64, 0.0, 0.0),
+        Vec3::new(0.09, 0.24, 0.015),
+        wing,
+    );
+    m.add_box(
+        Vec3::new(-0.64, 0.0, 0.14),
+        Vec3::new(0.1, 0.015, 0.14),
+        fin,
+    );
 }

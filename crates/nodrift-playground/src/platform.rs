@@ -48,7 +48,9 @@ mod imp {
 
     /// Milliseconds from an arbitrary start, with sub-millisecond resolution where available.
     pub fn now_ms() -> f64 {
-        web_sys::window().and_then(|w| w.performance()).map_or_else(js_sys::Date::now, |p| p.now())
+        web_sys::window()
+            .and_then(|w| w.performance())
+            .map_or_else(js_sys::Date::now, |p| p.now())
     }
 
     fn set(obj: &js_sys::Object, key: &str, value: impl Into<JsValue>) {
@@ -57,7 +59,9 @@ mod imp {
 
     /// Publishes the test hook (`window.__nodrift`, a frozen object).
     pub fn publish_hook(hook: &Hook<'_>) {
-        let Some(window) = web_sys::window() else { return };
+        let Some(window) = web_sys::window() else {
+            return;
+        };
         let obj = js_sys::Object::new();
         set(&obj, "tab", hook.tab);
         set(&obj, "frames", hook.frames as f64);

@@ -97,8 +97,20 @@ impl Camera {
     #[must_use]
     pub fn view_proj(&self, aspect: f32) -> Mat4 {
         let dist = (self.eye - self.target).length().max(1e-3);
+        // In a viewport taller than wide, keep the horizontal field of view at `fov_y` so the
+        // scene still fits.
+        let fov_y = if aspect < 1.0 {
+            2.0 * ((self.fov_y * 0.5).tan() / aspect.max(0.2)).atan()
+        } else {
+            self.fov_y
+        };
         // wgpu's clip space: z in [0, 1], y up (glam calls that the DirectX convention).
-        let proj = nodrift::glam::camera::rh::proj::directx::perspective(self.fov_y, aspect.max(1e-3), dist * 0.05, dist * 8.0);
+        let proj = nodrift::glam::camera::rh::proj::directx::perspective(
+            fov_y,
+            aspect.max(1e-3),
+            dist * 0.05,
+            dist * 8.0,
+        );
         proj * nodrift::glam::camera::rh::view::look_at_mat4(self.eye, self.target, self.up)
     }
 }
@@ -121,28 +133,50 @@ impl Scene {
     /// An empty scene for a slot and camera.
     #[must_use]
     pub fn new(slot: u32, camera: Camera) -> Self {
-        Self { slot, camera, draws: Vec::new(), dynamic: Vec::new() }
+        Self {
+            slot,
+            camera,
+            draws: Vec::new(),
+            dynamic: Vec::new(),
+        }
     }
 
     /// Adds a static mesh.
     pub fn mesh(&mut self, mesh: StaticMesh, model: Mat4, color: [f32; 4], shading: Shading) {
-        self.draws.push(Draw { geometry: Geometry::Static(mesh), model, color, shading });
+        self.draws.push(Draw {
+            geometry: Geometry::Static(mesh),
+            model,
+            color,
+            shading,
+        });
     }
 
     /// Adds per-frame triangles (world coordinates).
     pub fn triangles(&mut self, mesh: &Mesh, color: [f32; 4], shading: Shading) {
         let start = self.dynamic.len() as u32;
-        self.dynamic.extend(mesh.indices.iter().map(|&i| mesh.vertices[i as usize]));
+        self.dynamic
+            .extend(mesh.indices.iter().map(|&i| mesh.vertices[i as usize]));
         let end = self.dynamic.len() as u32;
-        self.draws.push(Draw { geometry: Geometry::Triangles(start..end), model: Mat4::IDENTITY, color, shading });
+        self.draws.push(Draw {
+            geometry: Geometry::Triangles(start..end),
+            model: Mat4::IDENTITY,
+            color,
+            shading,
+        });
     }
 
     /// Adds line segments (pairs of points, world coordinates) in one colour.
     pub fn lines(&mut self, points: &[Vec3], color: [f32; 4]) {
         let start = self.dynamic.len() as u32;
-        self.dynamic.extend(points.iter().map(|p| Vertex::new(*p, Vec3::Z, [1.0; 3])));
+        self.dynamic
+            .extend(points.iter().map(|p| Vertex::new(*p, Vec3::Z, [1.0; 3])));
         let end = self.dynamic.len() as u32;
-        self.draws.push(Draw { geometry: Geometry::Lines(start..end), model: Mat4::IDENTITY, color, shading: Shading::Flat });
+        self.draws.push(Draw {
+            geometry: Geometry::Lines(start..end),
+            model: Mat4::IDENTITY,
+            color,
+            shading: Shading::Flat,
+        });
     }
 
     /// A rod (cylinder) from `a` to `b` of the given radius.
@@ -193,10 +227,15 @@ fn segment_model(a: Vec3, b: Vec3, radius: f32) -> Option<Mat4> {
 /// Paints `scene` into `rect` of `ui` (with a background fill) and returns nothing; the GPU
 /// work happens in the callback.
 pub fn paint_scene(ui: &egui::Ui, rect: egui::Rect, scene: Scene) {
-    ui.painter().rect_filled(rect, 6.0, egui::Color32::from_rgb(24, 27, 33));
+    ui.painter()
+        .rect_filled(rect, 6.0, egui::Color32::from_rgb(24, 27, 33));
     let aspect = rect.width() / rect.height().max(1.0);
-    let callback = SceneCallback { view_proj: scene.camera.view_proj(aspect), scene };
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(rect, callback));
+    let callback = SceneCallback {
+        view_proj: scene.camera.view_proj(aspect),
+        scene,
+    };
+    ui.painter()
+        .add(egui_wgpu::Callback::new_paint_callback(rect, callback));
 }
 
 struct SceneCallback {
@@ -327,7 +366,9 @@ impl Renderer3d {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let make = |topology: wgpu::PrimitiveTopology, write_depth: bool, blend: wgpu::BlendState| {
+        let make = |topology: wgpu::PrimitiveTopology,
+                    write_depth: bool,
+                    blend: wgpu::BlendState| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some("nodrift_scene"),
                 layout: Some(&pipeline_layout),
@@ -364,13 +405,21 @@ impl Renderer3d {
                 cache: None,
             })
         };
-        let opaque = make(wgpu::PrimitiveTopology::TriangleList, true, wgpu::BlendState::REPLACE);
+        let opaque = make(
+            wgpu::PrimitiveTopology::TriangleList,
+            true,
+            wgpu::BlendState::REPLACE,
+        );
         let glass = make(
             wgpu::PrimitiveTopology::TriangleList,
             false,
             wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING,
         );
-        let lines = make(wgpu::PrimitiveTopology::LineList, true, wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING);
+        let lines = make(
+            wgpu::PrimitiveTopology::LineList,
+            true,
+            wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING,
+        );
 
         let meshes = STATIC_MESHES
             .iter()
@@ -381,10 +430,24 @@ impl Renderer3d {
             .collect();
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment);
         let record = RECORD.max(align).next_multiple_of(align.max(1));
-        Self { opaque, glass, lines, layout, meshes, slots: HashMap::new(), record }
+        Self {
+            opaque,
+            glass,
+            lines,
+            layout,
+            meshes,
+            slots: HashMap::new(),
+            record,
+        }
     }
 
-    fn slot(&mut self, device: &wgpu::Device, slot: u32, draws: u64, dynamic_bytes: u64) -> &mut Slot {
+    fn slot(
+        &mut self,
+        device: &wgpu::Device,
+        slot: u32,
+        draws: u64,
+        dynamic_bytes: u64,
+    ) -> &mut Slot {
         let needed = draws.max(1) * self.record;
         let layout = &self.layout;
         let record = self.record;
@@ -412,7 +475,13 @@ impl Renderer3d {
         let entry = self.slots.entry(slot).or_insert_with(|| {
             let capacity = needed.max(32 * record);
             let (uniforms, bind_group) = make_uniforms(capacity);
-            Slot { uniforms, bind_group, capacity, dynamic: None, dynamic_capacity: 0 }
+            Slot {
+                uniforms,
+                bind_group,
+                capacity,
+                dynamic: None,
+                dynamic_capacity: 0,
+            }
         });
         if entry.capacity < needed {
             let capacity = needed.next_power_of_two();
@@ -447,7 +516,11 @@ fn upload(device: &wgpu::Device, mesh: &Mesh) -> GpuMesh {
         contents: bytemuck::cast_slice(&mesh.indices),
         usage: wgpu::BufferUsages::INDEX,
     });
-    GpuMesh { vertices, indices, count: mesh.indices.len() as u32 }
+    GpuMesh {
+        vertices,
+        indices,
+        count: mesh.indices.len() as u32,
+    }
 }
 
 fn cols(m: Mat4) -> [[f32; 4]; 4] {
@@ -457,8 +530,18 @@ fn cols(m: Mat4) -> [[f32; 4]; 4] {
 impl SceneCallback {
     /// The draws in painting order: opaque first, then translucent.
     fn ordered(&self) -> impl Iterator<Item = (usize, &Draw)> {
-        let opaque = self.scene.draws.iter().enumerate().filter(|(_, d)| d.shading != Shading::Glass);
-        let glass = self.scene.draws.iter().enumerate().filter(|(_, d)| d.shading == Shading::Glass);
+        let opaque = self
+            .scene
+            .draws
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| d.shading != Shading::Glass);
+        let glass = self
+            .scene
+            .draws
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| d.shading == Shading::Glass);
         opaque.chain(glass)
     }
 }
@@ -477,16 +560,29 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         };
         let record = renderer.record;
         let dynamic_bytes = (self.scene.dynamic.len() * size_of::<Vertex>()) as u64;
-        let slot = renderer.slot(device, self.scene.slot, self.scene.draws.len() as u64, dynamic_bytes);
+        let slot = renderer.slot(
+            device,
+            self.scene.slot,
+            self.scene.draws.len() as u64,
+            dynamic_bytes,
+        );
         let eye = self.scene.camera.eye;
         let mut bytes = vec![0_u8; self.scene.draws.len() * record as usize];
         for (i, draw) in self.scene.draws.iter().enumerate() {
             let normal = Mat4::from_mat3(Mat3::from_mat4(draw.model).inverse().transpose());
-            let lit = if draw.shading == Shading::Flat { 0.0 } else { 1.0 };
+            let lit = if draw.shading == Shading::Flat {
+                0.0
+            } else {
+                1.0
+            };
             let u = DrawUniform {
                 mvp: cols(self.view_proj * draw.model),
                 model: cols(draw.model),
-                normal: cols(if normal.is_finite() { normal } else { Mat4::IDENTITY }),
+                normal: cols(if normal.is_finite() {
+                    normal
+                } else {
+                    Mat4::IDENTITY
+                }),
                 color: draw.color,
                 eye: [eye.x, eye.y, eye.z, 1.0],
                 params: [lit, 0.0, 0.0, 0.0],
@@ -528,13 +624,17 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
             match &draw.geometry {
                 Geometry::Static(mesh) => {
                     let index = STATIC_MESHES.iter().position(|m| m == mesh).unwrap_or(0);
-                    let Some(gpu) = renderer.meshes.get(index) else { continue };
+                    let Some(gpu) = renderer.meshes.get(index) else {
+                        continue;
+                    };
                     pass.set_vertex_buffer(0, gpu.vertices.slice(..));
                     pass.set_index_buffer(gpu.indices.slice(..), wgpu::IndexFormat::Uint32);
                     pass.draw_indexed(0..gpu.count, 0, 0..1);
                 }
                 Geometry::Triangles(range) | Geometry::Lines(range) => {
-                    let Some(dynamic) = &slot.dynamic else { continue };
+                    let Some(dynamic) = &slot.dynamic else {
+                        continue;
+                    };
                     if range.is_empty() {
                         continue;
                     }
@@ -548,6 +648,14 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
 
 /// Creates the renderer and stores it where the paint callbacks find it.
 pub fn install(render_state: &egui_wgpu::RenderState, depth_format: Option<wgpu::TextureFormat>) {
-    let renderer = Renderer3d::new(&render_state.device, render_state.target_format, depth_format);
-    render_state.renderer.write().callback_resources.insert(renderer);
+    let renderer = Renderer3d::new(
+        &render_state.device,
+        render_state.target_format,
+        depth_format,
+    );
+    render_state
+        .renderer
+        .write()
+        .callback_resources
+        .insert(renderer);
 }

@@ -19,7 +19,12 @@ pub enum Tab {
 
 impl Tab {
     /// All tabs in display order.
-    pub const ALL: [Self; 4] = [Self::Drift, Self::Gimbal, Self::Interpolation, Self::Conversions];
+    pub const ALL: [Self; 4] = [
+        Self::Drift,
+        Self::Gimbal,
+        Self::Interpolation,
+        Self::Conversions,
+    ];
 
     /// The hash key.
     #[must_use]
@@ -68,7 +73,10 @@ impl Params {
     /// The raw value of `key`.
     #[must_use]
     pub fn raw(&self, key: &str) -> Option<&str> {
-        self.0.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+        self.0
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
     }
 
     /// The parsed value of `key`.
@@ -87,7 +95,11 @@ impl Params {
     #[must_use]
     pub fn floats<const N: usize>(&self, key: &str) -> Option<[f32; N]> {
         let raw = self.raw(key)?;
-        let values: Vec<f32> = raw.split(',').map(|s| s.trim().parse::<f32>()).collect::<Result<_, _>>().ok()?;
+        let values: Vec<f32> = raw
+            .split(',')
+            .map(|s| s.trim().parse::<f32>())
+            .collect::<Result<_, _>>()
+            .ok()?;
         let arr: [f32; N] = values.try_into().ok()?;
         arr.iter().all(|v| v.is_finite()).then_some(arr)
     }
@@ -98,13 +110,21 @@ impl Params {
 pub fn format_f32(v: f32) -> String {
     let s = format!("{v:.5}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".to_owned() } else { s.to_owned() }
+    if s == "-0" {
+        "0".to_owned()
+    } else {
+        s.to_owned()
+    }
 }
 
 /// Comma-joined floats.
 #[must_use]
 pub fn join_f32(values: &[f32]) -> String {
-    values.iter().map(|v| format_f32(*v)).collect::<Vec<_>>().join(",")
+    values
+        .iter()
+        .map(|v| format_f32(*v))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// A parsed hash.
@@ -130,7 +150,10 @@ impl Route {
                 (decode(k), decode(v))
             })
             .collect();
-        Self { tab: Tab::from_key(tab).unwrap_or_default(), params: Params(params) }
+        Self {
+            tab: Tab::from_key(tab).unwrap_or_default(),
+            params: Params(params),
+        }
     }
 
     /// The hash string, with `#`.
@@ -166,7 +189,9 @@ fn decode(s: &str) -> String {
     while i < bytes.len() {
         if bytes[i] == b'%'
             && i + 2 < bytes.len()
-            && let Some(v) = s.get(i + 1..i + 3).and_then(|h| u8::from_str_radix(h, 16).ok())
+            && let Some(v) = s
+                .get(i + 1..i + 3)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
         {
             out.push(v);
             i += 3;
@@ -184,14 +209,20 @@ mod tests {
 
     #[test]
     fn round_trips() {
-        let mut r = Route { tab: Tab::Gimbal, params: Params::default() };
+        let mut r = Route {
+            tab: Tab::Gimbal,
+            params: Params::default(),
+        };
         r.params.push("order", "XYZ-ext");
         r.params.push_f32("a", 0.5);
         r.params.push("angles", join_f32(&[1.0, -2.5, 0.0]));
         let s = r.format();
         assert_eq!(s, "#gimbal?order=XYZ-ext&a=0.5&angles=1,-2.5,0");
         assert_eq!(Route::parse(&s), r);
-        assert_eq!(Route::parse(&s).params.floats::<3>("angles"), Some([1.0, -2.5, 0.0]));
+        assert_eq!(
+            Route::parse(&s).params.floats::<3>("angles"),
+            Some([1.0, -2.5, 0.0])
+        );
     }
 
     #[test]

@@ -22,7 +22,12 @@ impl Orbit {
     /// A camera looking at `target` from `distance`, from the front-right and a bit above.
     #[must_use]
     pub fn new(target: Vec3, distance: f32) -> Self {
-        Self { yaw: 0.65, pitch: 0.42, distance, target }
+        Self {
+            yaw: 0.65,
+            pitch: 0.42,
+            distance,
+            target,
+        }
     }
 
     /// Orbits with a drag and zooms with the scroll wheel while hovered.
@@ -43,15 +48,27 @@ impl Orbit {
     /// The camera.
     #[must_use]
     pub fn camera(&self) -> Camera {
-        let dir = Vec3::new(self.pitch.cos() * self.yaw.cos(), self.pitch.cos() * self.yaw.sin(), self.pitch.sin());
-        Camera { eye: self.target + dir * self.distance, target: self.target, up: Vec3::Z, fov_y: 0.75 }
+        let dir = Vec3::new(
+            self.pitch.cos() * self.yaw.cos(),
+            self.pitch.cos() * self.yaw.sin(),
+            self.pitch.sin(),
+        );
+        Camera {
+            eye: self.target + dir * self.distance,
+            target: self.target,
+            up: Vec3::Z,
+            fov_y: 0.75,
+        }
     }
 }
 
 /// Allocates a viewport of `size` (clamped to the available width) that senses drags.
 pub fn viewport(ui: &mut egui::Ui, size: egui::Vec2) -> (egui::Rect, egui::Response) {
     let width = size.x.min(ui.available_width()).max(60.0);
-    ui.allocate_exact_size(egui::vec2(width, size.y.max(60.0)), egui::Sense::click_and_drag())
+    ui.allocate_exact_size(
+        egui::vec2(width, size.y.max(60.0)),
+        egui::Sense::click_and_drag(),
+    )
 }
 
 /// A caption drawn in the top-left corner of a viewport.

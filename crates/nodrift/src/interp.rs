@@ -126,10 +126,11 @@ pub fn squad(q0: Quat, q1: Quat, q2: Quat, q3: Quat, t: f32) -> Result<Quat> {
     let s1 = tangent_f64(k0, k1, k2);
     let s2 = tangent_f64(k1, k2, k3);
     let t = f64::from(t);
-    // The inner slerps must not pick a hemisphere of their own: that would break continuity.
+    // No slerp here may pick a hemisphere of its own: where the outer and inner curves are
+    // more than 90 degrees apart that choice flips mid-segment and the curve jumps.
     let outer = slerp_f64(k1, k2, t);
-    let inner = slerp_f64(s1, hemisphere(s2, s1), t);
-    Ok(slerp_f64(outer, hemisphere(inner, outer), 2.0 * t * (1.0 - t)).as_quat())
+    let inner = slerp_f64(s1, s2, t);
+    Ok(slerp_f64(outer, inner, 2.0 * t * (1.0 - t)).as_quat())
 }
 
 /// The quaternion logarithm: for `q = |q| [v̂ sin θ, cos θ]`, `log q = [v̂ θ, ln |q|]`.

@@ -245,3 +245,46 @@ fn a_million_chained_compositions_stay_unit() {
         "raw product did not drift: the test is not testing"
     );
 }
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn squad_is_continuous_even_for_keys_far_apart() {
+    let zyx: EulerOrder = "ZYX".parse().expect("order");
+    let deg = |a: f32, b: f32, c: f32| {
+        euler::from_euler(zyx, a.to_radians(), b.to_radians(), c.to_radians())
+    };
+    // Keys the playground found a jump with (the last slerp chose its own hemisphere).
+    let keys = [
+        deg(0.0, 0.0, 0.0),
+        deg(150.0, 70.0, 40.0),
+        deg(-100.0, -20.0, 170.0),
+    ];
+    let mut rng = Rng::new(7);
+    let mut cases = vec![
+        [keys[0], keys[0], keys[1], keys[2]],
+        [keys[0], keys[1], keys[2], keys[2]],
+    ];
+    cases.extend((0..100).map(|_| {
+        [
+            rng.rotation(),
+            rng.rotation(),
+            rng.rotation(),
+            rng.rotation(),
+        ]
+    }));
+    for [q0, q1, q2, q3] in cases {
+        let steps = 400;
+        let mut prev = interp::squad(q0, q1, q2, q3, 0.0).expect("valid");
+        let total = quat_angle(q1, q2);
+        for i in 1..=steps {
+            let q = interp::squad(q0, q1, q2, q3, i as f32 / steps as f32).expect("valid");
+            let step = quat_angle(prev, q);
+            // A smooth curve moves a few times the chord per step at most; a jump is ~pi.
+            assert!(
+                step <= 20.0 * total.max(0.1) / f64::from(steps),
+                "squad jumps by {step} rad at step {i}"
+            );
+            prev = q;
+        }
+    }
+}

@@ -98,8 +98,15 @@ impl ConversionsView {
     fn rotation(&self) -> nodrift::Result<Quat> {
         match self.mode {
             Input::Quaternion => nodrift::quat::normalize(Quat::from_array(self.quat)),
-            Input::AxisAngle => nodrift::quat::from_axis_angle(Vec3::from_array(self.axis), rad(self.angle)),
-            Input::Euler => euler::try_from_euler(self.order, rad(self.euler[0]), rad(self.euler[1]), rad(self.euler[2])),
+            Input::AxisAngle => {
+                nodrift::quat::from_axis_angle(Vec3::from_array(self.axis), rad(self.angle))
+            }
+            Input::Euler => euler::try_from_euler(
+                self.order,
+                rad(self.euler[0]),
+                rad(self.euler[1]),
+                rad(self.euler[2]),
+            ),
             Input::Matrix => nodrift::quat::from_mat3(&mat_from_rows(&self.matrix)),
         }
     }
@@ -176,7 +183,10 @@ impl ConversionsView {
 
     /// Applies shared parameters.
     pub fn apply(&mut self, p: &Params) {
-        if let Some(m) = p.raw("input").and_then(|k| Input::ALL.into_iter().find(|m| m.key() == k)) {
+        if let Some(m) = p
+            .raw("input")
+            .and_then(|k| Input::ALL.into_iter().find(|m| m.key() == k))
+        {
             self.mode = m;
         }
         if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
@@ -247,9 +257,11 @@ impl ConversionsView {
 
     /// Shows the view; returns whether it animates.
     pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
-        egui::Panel::left("conv_input").default_size(360.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui, f));
-        });
+        egui::Panel::left("conv_input")
+            .default_size(360.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui, f));
+            });
         egui::CentralPanel::no_frame().show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.output_ui(ui, f));
         });
@@ -279,25 +291,51 @@ impl ConversionsView {
             Input::Quaternion => {
                 ui.horizontal(|ui| {
                     for (i, name) in ["x", "y", "z", "w"].iter().enumerate() {
-                        let r = ui.add(egui::DragValue::new(&mut self.quat[i]).speed(0.005).prefix(format!("{name} ")).max_decimals(6));
+                        let r = ui.add(
+                            egui::DragValue::new(&mut self.quat[i])
+                                .speed(0.005)
+                                .prefix(format!("{name} "))
+                                .max_decimals(6),
+                        );
                         f.widgets.mark(&format!("conv:q{name}"), r.rect);
                         changed |= r.changed();
                     }
                 });
                 let len = Quat::from_array(self.quat).length();
-                ui.label(egui::RichText::new(format!("|q| = {len:.6} (normalized by nodrift::quat::normalize)")).small());
+                ui.label(
+                    egui::RichText::new(format!(
+                        "|q| = {len:.6} (normalized by nodrift::quat::normalize)"
+                    ))
+                    .small(),
+                );
             }
             Input::AxisAngle => {
                 ui.horizontal(|ui| {
                     ui.label("axis");
                     for (i, name) in ["x", "y", "z"].iter().enumerate() {
                         changed |= ui
-                            .add(egui::DragValue::new(&mut self.axis[i]).speed(0.01).prefix(format!("{name} ")).max_decimals(6))
+                            .add(
+                                egui::DragValue::new(&mut self.axis[i])
+                                    .speed(0.01)
+                                    .prefix(format!("{name} "))
+                                    .max_decimals(6),
+                            )
                             .changed();
                     }
                 });
-                changed |= ui.add(egui::Slider::new(&mut self.angle, -360.0..=360.0).suffix("°").text("angle")).changed();
-                ui.label(egui::RichText::new("Eq. 4: q = [cos(θ/2), sin(θ/2) v]; the axis need not be unit.").small());
+                changed |= ui
+                    .add(
+                        egui::Slider::new(&mut self.angle, -360.0..=360.0)
+                            .suffix("°")
+                            .text("angle"),
+                    )
+                    .changed();
+                ui.label(
+                    egui::RichText::new(
+                        "Eq. 4: q = [cos(θ/2), sin(θ/2) v]; the axis need not be unit.",
+                    )
+                    .small(),
+                );
             }
             Input::Euler => {
                 ui.horizontal(|ui| {
@@ -314,17 +352,30 @@ impl ConversionsView {
                     f.widgets.mark(&format!("conv:euler-{i}"), r.rect);
                     changed |= r.changed();
                 }
-                ui.label(egui::RichText::new("Positional angles: a turns about the first axis of the order.").small());
+                ui.label(
+                    egui::RichText::new(
+                        "Positional angles: a turns about the first axis of the order.",
+                    )
+                    .small(),
+                );
             }
             Input::Matrix => {
-                egui::Grid::new("mat_in").spacing([6.0, 4.0]).show(ui, |ui| {
-                    for r in 0..3 {
-                        for c in 0..3 {
-                            changed |= ui.add(egui::DragValue::new(&mut self.matrix[r][c]).speed(0.005).max_decimals(6)).changed();
+                egui::Grid::new("mat_in")
+                    .spacing([6.0, 4.0])
+                    .show(ui, |ui| {
+                        for r in 0..3 {
+                            for c in 0..3 {
+                                changed |= ui
+                                    .add(
+                                        egui::DragValue::new(&mut self.matrix[r][c])
+                                            .speed(0.005)
+                                            .max_decimals(6),
+                                    )
+                                    .changed();
+                            }
+                            ui.end_row();
                         }
-                        ui.end_row();
-                    }
-                });
+                    });
                 ui.label(egui::RichText::new("Rows as printed, for column vectors (p' = M p). Scaled or slightly drifted matrices are accepted; mirrors and singular ones are refused.").small());
             }
         }
@@ -358,8 +409,14 @@ impl ConversionsView {
         };
         mono(ui, "v' = q v q^-1,   v = [0, v]");
         mono(ui, "Eq. 4   q = [cos(θ/2), sin(θ/2) v]");
-        mono(ui, "Eq. 5   q = q_yaw q_pitch q_roll\n        q_roll  = [cos(φ/2), sin(φ/2), 0, 0]   about x\n        q_pitch = [cos(θ/2), 0, sin(θ/2), 0]   about y\n        q_yaw   = [cos(ψ/2), 0, 0, sin(ψ/2)]   about z\n      = from_euler(\"ZYX\", ψ, θ, φ)   (intrinsic ZYX)");
-        mono(ui, "Eq. 6   row vectors, v' = v M:\n | 1-2y²-2z²   2xy+2wz    2xz-2wy  |\n | 2xy-2wz    1-2x²-2z²   2yz+2wx  |\n | 2xz+2wy    2yz-2wx    1-2x²-2y² |");
+        mono(
+            ui,
+            "Eq. 5   q = q_yaw q_pitch q_roll\n        q_roll  = [cos(φ/2), sin(φ/2), 0, 0]   about x\n        q_pitch = [cos(θ/2), 0, sin(θ/2), 0]   about y\n        q_yaw   = [cos(ψ/2), 0, 0, sin(ψ/2)]   about z\n      = from_euler(\"ZYX\", ψ, θ, φ)   (intrinsic ZYX)",
+        );
+        mono(
+            ui,
+            "Eq. 6   row vectors, v' = v M:\n | 1-2y²-2z²   2xy+2wz    2xz-2wy  |\n | 2xy-2wz    1-2x²-2z²   2yz+2wx  |\n | 2xz+2wy    2yz-2wx    1-2x²-2y² |",
+        );
         ui.label(
             egui::RichText::new("The seed prints entry (0,1) as 2yz + 2wx and entry (1,2) as 2yz - 2wx: typos. nodrift::quat::to_mat3 returns the transpose of this, for column vectors (M v), shown on the right.")
                 .small()
@@ -468,55 +525,84 @@ impl ConversionsView {
         });
 
         ui.add_space(8.0);
-        ui.label(egui::RichText::new("Round trips (angle between the rotations, nodrift::quat::angle_between)").strong());
-        let rt_euler = euler::to_euler(self.order, q).map(|e| euler::from_euler(self.order, e[0], e[1], e[2]));
+        ui.label(
+            egui::RichText::new(
+                "Round trips (angle between the rotations, nodrift::quat::angle_between)",
+            )
+            .strong(),
+        );
+        let rt_euler =
+            euler::to_euler(self.order, q).map(|e| euler::from_euler(self.order, e[0], e[1], e[2]));
         let rt_mat = nodrift::quat::to_mat3(q).and_then(|m| nodrift::quat::from_mat3(&m));
-        let rt_aa = nodrift::quat::to_axis_angle(q).and_then(|(a, t)| nodrift::quat::from_axis_angle(a, t));
-        egui::Grid::new("round_trips").striped(true).spacing([16.0, 3.0]).show(ui, |ui| {
-            for (name, r) in [
-                (format!("q -> Euler {} -> q", self.order), rt_euler),
-                ("q -> matrix -> q".to_owned(), rt_mat),
-                ("q -> axis-angle -> q".to_owned(), rt_aa),
-            ] {
-                ui.label(name);
-                match r.and_then(|back| nodrift::quat::angle_between(q, back)) {
-                    Ok(err) => ui.monospace(format!("{} rad", sci(f64::from(err)))),
-                    Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, e.to_string()),
-                };
-                ui.end_row();
-            }
-            if self.mode == Input::Matrix
-                && let Ok(m) = nodrift::quat::to_mat3(q)
-            {
-                let input = mat_from_rows(&self.matrix);
-                let diff = (0..3).flat_map(|c| (0..3).map(move |r| (c, r))).fold(0.0_f32, |acc, (c, r)| acc.max((input.col(c)[r] - m.col(c)[r]).abs()));
-                ui.label("typed matrix vs to_mat3(q)");
-                ui.monospace(format!("{} max |entry difference| (scale or drift in the input)", sci(f64::from(diff))));
-                ui.end_row();
-            }
-        });
-
-        ui.add_space(8.0);
-        egui::CollapsingHeader::new("The same rotation in all 24 orders").default_open(false).show(ui, |ui| {
-            egui::Grid::new("all_orders").striped(true).spacing([14.0, 2.0]).show(ui, |ui| {
-                for h in ["order", "a", "b", "c", "round trip", "lock"] {
-                    ui.label(egui::RichText::new(h).strong().small());
+        let rt_aa =
+            nodrift::quat::to_axis_angle(q).and_then(|(a, t)| nodrift::quat::from_axis_angle(a, t));
+        egui::Grid::new("round_trips")
+            .striped(true)
+            .spacing([16.0, 3.0])
+            .show(ui, |ui| {
+                for (name, r) in [
+                    (format!("q -> Euler {} -> q", self.order), rt_euler),
+                    ("q -> matrix -> q".to_owned(), rt_mat),
+                    ("q -> axis-angle -> q".to_owned(), rt_aa),
+                ] {
+                    ui.label(name);
+                    match r.and_then(|back| nodrift::quat::angle_between(q, back)) {
+                        Ok(err) => ui.monospace(format!("{} rad", sci(f64::from(err)))),
+                        Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, e.to_string()),
+                    };
+                    ui.end_row();
                 }
-                ui.end_row();
-                for order in EulerOrder::ALL {
-                    ui.monospace(order.to_string());
-                    if let Ok(e) = euler::to_euler(order, q) {
-                        for v in e {
-                            ui.monospace(format!("{:+9.3}°", deg(v)));
-                        }
-                        let back = euler::from_euler(order, e[0], e[1], e[2]);
-                        ui.monospace(nodrift::quat::angle_between(q, back).map_or("-".to_owned(), |x| sci(f64::from(x))));
-                        ui.label(if euler::is_gimbal_locked(order, q) { "locked" } else { "" });
-                    }
+                if self.mode == Input::Matrix
+                    && let Ok(m) = nodrift::quat::to_mat3(q)
+                {
+                    let input = mat_from_rows(&self.matrix);
+                    let diff = (0..3)
+                        .flat_map(|c| (0..3).map(move |r| (c, r)))
+                        .fold(0.0_f32, |acc, (c, r)| {
+                            acc.max((input.col(c)[r] - m.col(c)[r]).abs())
+                        });
+                    ui.label("typed matrix vs to_mat3(q)");
+                    ui.monospace(format!(
+                        "{} max |entry difference| (scale or drift in the input)",
+                        sci(f64::from(diff))
+                    ));
                     ui.end_row();
                 }
             });
-        });
+
+        ui.add_space(8.0);
+        egui::CollapsingHeader::new("The same rotation in all 24 orders")
+            .default_open(false)
+            .show(ui, |ui| {
+                egui::Grid::new("all_orders")
+                    .striped(true)
+                    .spacing([14.0, 2.0])
+                    .show(ui, |ui| {
+                        for h in ["order", "a", "b", "c", "round trip", "lock"] {
+                            ui.label(egui::RichText::new(h).strong().small());
+                        }
+                        ui.end_row();
+                        for order in EulerOrder::ALL {
+                            ui.monospace(order.to_string());
+                            if let Ok(e) = euler::to_euler(order, q) {
+                                for v in e {
+                                    ui.monospace(format!("{:+9.3}°", deg(v)));
+                                }
+                                let back = euler::from_euler(order, e[0], e[1], e[2]);
+                                ui.monospace(
+                                    nodrift::quat::angle_between(q, back)
+                                        .map_or("-".to_owned(), |x| sci(f64::from(x))),
+                                );
+                                ui.label(if euler::is_gimbal_locked(order, q) {
+                                    "locked"
+                                } else {
+                                    ""
+                                });
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
     }
 }
 
@@ -528,24 +614,38 @@ mod tests {
     fn switching_input_keeps_the_rotation() {
         let mut v = ConversionsView::default();
         let q0 = v.rotation().unwrap_or_default();
-        for m in [Input::Matrix, Input::AxisAngle, Input::Quaternion, Input::Euler] {
+        for m in [
+            Input::Matrix,
+            Input::AxisAngle,
+            Input::Quaternion,
+            Input::Euler,
+        ] {
             v.mode = m;
             let q = v.rotation().unwrap_or_default();
-            assert!(nodrift::quat::angle_between(q0, q).unwrap_or(1.0) < 1e-5, "{m:?}");
+            assert!(
+                nodrift::quat::angle_between(q0, q).unwrap_or(1.0) < 1e-5,
+                "{m:?}"
+            );
         }
     }
 
     #[test]
     fn paste_parses_quaternions_and_matrices() {
-        let mut v = ConversionsView::default();
-        v.paste = "[0, 0, 0.7071068, 0.7071068]".to_owned();
+        let mut v = ConversionsView {
+            paste: "[0, 0, 0.7071068, 0.7071068]".to_owned(),
+            ..Default::default()
+        };
         v.apply_paste();
         assert_eq!(v.mode, Input::Quaternion);
         v.paste = "0 1 0  -1 0 0  0 0 1".to_owned();
         v.apply_paste();
         assert_eq!(v.mode, Input::Matrix);
         let q = v.rotation().unwrap_or_default();
-        assert!(nodrift::quat::angle_between(q, Quat::from_rotation_z(core::f32::consts::FRAC_PI_2)).unwrap_or(1.0) < 1e-6);
+        assert!(
+            nodrift::quat::angle_between(q, Quat::from_rotation_z(core::f32::consts::FRAC_PI_2))
+                .unwrap_or(1.0)
+                < 1e-6
+        );
         v.paste = "1 2".to_owned();
         v.apply_paste();
         assert!(v.paste_error.is_some());

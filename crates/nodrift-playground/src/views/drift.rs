@@ -38,7 +38,12 @@ enum Speed {
 }
 
 impl Speed {
-    const ALL: [Self; 4] = [Self::Paused, Self::RealTime, Self::Hundred, Self::TenThousand];
+    const ALL: [Self; 4] = [
+        Self::Paused,
+        Self::RealTime,
+        Self::Hundred,
+        Self::TenThousand,
+    ];
     const fn frames(self) -> u64 {
         match self {
             Self::Paused => 0,
@@ -153,7 +158,12 @@ impl DriftView {
     #[must_use]
     pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
         let mut v = vec![
-            ("running", f64::from(u8::from(self.speed != Speed::Paused || self.fast_forward.is_some()))),
+            (
+                "running",
+                f64::from(u8::from(
+                    self.speed != Speed::Paused || self.fast_forward.is_some(),
+                )),
+            ),
             ("exaggerate", f64::from(u8::from(self.exaggerate))),
             ("simRate", self.sim_rate),
         ];
@@ -226,7 +236,10 @@ impl DriftView {
         } else {
             self.exaggerate = false;
         }
-        if let Some(s) = p.raw("speed").and_then(|k| Speed::ALL.into_iter().find(|s| s.key() == k)) {
+        if let Some(s) = p
+            .raw("speed")
+            .and_then(|k| Speed::ALL.into_iter().find(|s| s.key() == k))
+        {
             self.speed = s;
         }
         self.restart();
@@ -276,10 +289,14 @@ impl DriftView {
 
         ui.horizontal(|ui| {
             let playing = self.speed != Speed::Paused;
-            let r = ui.button(if playing { "⏸ Pause" } else { "▶ Run" });
+            let r = ui.button(if playing { "Pause" } else { "Run" });
             f.widgets.mark("drift:play", r.rect);
             if r.clicked() {
-                self.speed = if playing { Speed::Paused } else { Speed::Hundred };
+                self.speed = if playing {
+                    Speed::Paused
+                } else {
+                    Speed::Hundred
+                };
             }
             let r = ui.button("Reset");
             f.widgets.mark("drift:reset", r.rect);
@@ -295,7 +312,11 @@ impl DriftView {
         });
         ui.horizontal(|ui| {
             ui.label("fast-forward");
-            for (label, n, key) in [("+100k", 100_000, "drift:ff100k"), ("+1M", 1_000_000, "drift:ff1m"), ("+10M", 10_000_000, "drift:ff10m")] {
+            for (label, n, key) in [
+                ("+100k", 100_000, "drift:ff100k"),
+                ("+1M", 1_000_000, "drift:ff1m"),
+                ("+10M", 10_000_000, "drift:ff10m"),
+            ] {
                 let r = ui.add_enabled(self.fast_forward.is_none(), egui::Button::new(label));
                 f.widgets.mark(key, r.rect);
                 if r.clicked() {
@@ -311,7 +332,11 @@ impl DriftView {
                 let r = ui.add(
                     egui::ProgressBar::new(frac)
                         .desired_width(200.0)
-                        .text(format!("{} / {} frames", fmt_int(done), fmt_int(target - start))),
+                        .text(format!(
+                            "{} / {} frames",
+                            fmt_int(done),
+                            fmt_int(target - start)
+                        )),
                 );
                 f.widgets.mark("drift:progress", r.rect);
                 if ui.button("stop").clicked() {
@@ -339,79 +364,127 @@ impl DriftView {
 
         ui.separator();
         ui.label(egui::RichText::new("Parameters").strong());
-        egui::Grid::new("drift_params").num_columns(2).spacing([8.0, 6.0]).show(ui, |ui| {
-            ui.label("scale");
-            ui.vertical(|ui| {
-                changed |= ui.checkbox(&mut self.uniform, "uniform").changed();
-                if self.uniform {
-                    let mut s = self.params.scale.x;
-                    if ui.add(egui::Slider::new(&mut s, 0.01..=100.0).logarithmic(true)).changed() {
-                        self.params.scale = Vec3::splat(s);
-                        changed = true;
+        egui::Grid::new("drift_params")
+            .num_columns(2)
+            .spacing([8.0, 6.0])
+            .show(ui, |ui| {
+                ui.label("scale");
+                ui.vertical(|ui| {
+                    changed |= ui.checkbox(&mut self.uniform, "uniform").changed();
+                    if self.uniform {
+                        let mut s = self.params.scale.x;
+                        if ui
+                            .add(egui::Slider::new(&mut s, 0.01..=100.0).logarithmic(true))
+                            .changed()
+                        {
+                            self.params.scale = Vec3::splat(s);
+                            changed = true;
+                        }
+                    } else {
+                        ui.horizontal(|ui| {
+                            for c in 0..3 {
+                                changed |= ui
+                                    .add(
+                                        egui::DragValue::new(&mut self.params.scale[c])
+                                            .speed(0.01)
+                                            .range(0.001..=1000.0),
+                                    )
+                                    .changed();
+                            }
+                        });
                     }
-                } else {
+                });
+                ui.end_row();
+
+                ui.label("turn per frame");
+                let mut d = self.params.angle_per_frame.to_degrees();
+                if ui
+                    .add(
+                        egui::Slider::new(&mut d, 0.001..=10.0)
+                            .logarithmic(true)
+                            .suffix("°"),
+                    )
+                    .changed()
+                {
+                    self.params.angle_per_frame = d.to_radians();
+                    changed = true;
+                }
+                ui.end_row();
+
+                ui.label("axis");
+                ui.vertical(|ui| {
                     ui.horizontal(|ui| {
                         for c in 0..3 {
                             changed |= ui
-                                .add(egui::DragValue::new(&mut self.params.scale[c]).speed(0.01).range(0.001..=1000.0))
+                                .add(egui::DragValue::new(&mut self.params.axis[c]).speed(0.02))
                                 .changed();
                         }
                     });
-                }
-            });
-            ui.end_row();
-
-            ui.label("turn per frame");
-            let mut d = self.params.angle_per_frame.to_degrees();
-            if ui.add(egui::Slider::new(&mut d, 0.001..=10.0).logarithmic(true).suffix("°")).changed() {
-                self.params.angle_per_frame = d.to_radians();
-                changed = true;
-            }
-            ui.end_row();
-
-            ui.label("axis");
-            ui.vertical(|ui| {
-                ui.horizontal(|ui| {
-                    for c in 0..3 {
-                        changed |= ui.add(egui::DragValue::new(&mut self.params.axis[c]).speed(0.02)).changed();
-                    }
-                });
-                ui.horizontal(|ui| {
-                    for (label, a) in [("X", Vec3::X), ("Y", Vec3::Y), ("Z", Vec3::Z), ("1,2,3", Vec3::new(1.0, 2.0, 3.0))] {
-                        if ui.small_button(label).clicked() {
-                            self.params.axis = a;
-                            changed = true;
+                    ui.horizontal(|ui| {
+                        for (label, a) in [
+                            ("X", Vec3::X),
+                            ("Y", Vec3::Y),
+                            ("Z", Vec3::Z),
+                            ("1,2,3", Vec3::new(1.0, 2.0, 3.0)),
+                        ] {
+                            if ui.small_button(label).clicked() {
+                                self.params.axis = a;
+                                changed = true;
+                            }
                         }
-                    }
+                    });
                 });
-            });
-            ui.end_row();
+                ui.end_row();
 
-            ui.label("rotation source");
-            ui.vertical(|ui| {
-                changed |= ui
-                    .radio_value(&mut self.params.source, RotationSource::FreshFromAngle, "fresh f32 quaternion from the angle")
-                    .on_hover_text("As an engine makes it: Quat::from_axis_angle in f32 each frame")
-                    .changed();
-                changed |= ui
-                    .radio_value(&mut self.params.source, RotationSource::FreshFromAngleF64, "fresh quaternion made in f64")
-                    .on_hover_text("Computed in f64 and rounded once: unbiased errors, slower drift")
-                    .changed();
-                changed |= ui
-                    .radio_value(&mut self.params.source, RotationSource::IncrementalProduct, "incremental product q·Δq")
-                    .changed();
-            });
-            ui.end_row();
+                ui.label("rotation source");
+                ui.vertical(|ui| {
+                    changed |= ui
+                        .radio_value(
+                            &mut self.params.source,
+                            RotationSource::FreshFromAngle,
+                            "fresh f32 quaternion from the angle",
+                        )
+                        .on_hover_text(
+                            "As an engine makes it: Quat::from_axis_angle in f32 each frame",
+                        )
+                        .changed();
+                    changed |= ui
+                        .radio_value(
+                            &mut self.params.source,
+                            RotationSource::FreshFromAngleF64,
+                            "fresh quaternion made in f64",
+                        )
+                        .on_hover_text(
+                            "Computed in f64 and rounded once: unbiased errors, slower drift",
+                        )
+                        .changed();
+                    changed |= ui
+                        .radio_value(
+                            &mut self.params.source,
+                            RotationSource::IncrementalProduct,
+                            "incremental product q·Δq",
+                        )
+                        .changed();
+                });
+                ui.end_row();
 
-            ui.label("quantize grid");
-            changed |= ui
-                .add(egui::Slider::new(&mut self.grid_log2, 1..=20).custom_formatter(|v, _| format!("1/{}", 1_u64 << (v as u32))))
-                .changed();
-            ui.end_row();
-        });
+                ui.label("quantize grid");
+                changed |= ui
+                    .add(
+                        egui::Slider::new(&mut self.grid_log2, 1..=20)
+                            .custom_formatter(|v, _| format!("1/{}", 1_u64 << (v as u32))),
+                    )
+                    .changed();
+                ui.end_row();
+            });
 
         ui.separator();
-        let r = ui.checkbox(&mut self.exaggerate, egui::RichText::new("Exaggerate (not f32!)").strong().color(egui::Color32::from_rgb(255, 200, 90)));
+        let r = ui.checkbox(
+            &mut self.exaggerate,
+            egui::RichText::new("Exaggerate (not f32!)")
+                .strong()
+                .color(egui::Color32::from_rgb(255, 200, 90)),
+        );
         f.widgets.mark("drift:exaggerate", r.rect);
         changed |= r.changed();
         ui.add_enabled_ui(self.exaggerate, |ui| {
@@ -432,16 +505,29 @@ impl DriftView {
             self.restart();
         }
         ui.separator();
-        ui.label(egui::RichText::new("keys: space run/pause · F fast-forward 1M · R reset").small().weak());
+        ui.label(
+            egui::RichText::new("keys: space run/pause · F fast-forward 1M · R reset")
+                .small()
+                .weak(),
+        );
     }
 
     /// Shows the view; returns whether it animates.
     pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
         if !ui.ctx().egui_wants_keyboard_input() {
-            let (space, key_f, key_r) =
-                ui.input(|i| (i.key_pressed(egui::Key::Space), i.key_pressed(egui::Key::F), i.key_pressed(egui::Key::R)));
+            let (space, key_f, key_r) = ui.input(|i| {
+                (
+                    i.key_pressed(egui::Key::Space),
+                    i.key_pressed(egui::Key::F),
+                    i.key_pressed(egui::Key::R),
+                )
+            });
             if space {
-                self.speed = if self.speed == Speed::Paused { Speed::Hundred } else { Speed::Paused };
+                self.speed = if self.speed == Speed::Paused {
+                    Speed::Hundred
+                } else {
+                    Speed::Paused
+                };
             }
             if key_f && self.fast_forward.is_none() {
                 let now = self.frames_simulated();
@@ -453,13 +539,18 @@ impl DriftView {
         }
         self.step(f);
 
-        egui::Panel::left("drift_controls").default_size(310.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
-        });
+        egui::Panel::left("drift_controls")
+            .default_size(310.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
+            });
         egui::CentralPanel::no_frame().show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| match &self.sim {
                 Err(e) => {
-                    ui.colored_label(egui::Color32::LIGHT_RED, format!("nodrift rejected the parameters: {e}"));
+                    ui.colored_label(
+                        egui::Color32::LIGHT_RED,
+                        format!("nodrift rejected the parameters: {e}"),
+                    );
                 }
                 Ok(_) => self.results(ui, f),
             });
@@ -478,17 +569,37 @@ impl DriftView {
             let trs = sim.result(Strategy::Trs);
             let k = 1.0 / sim.params().scale.abs().max_element();
             let display = Mat4::from_scale(Vec3::splat(k));
-            for (slot, strat, ghost) in [(0, Strategy::Naive, Some(trs.matrix)), (1, Strategy::Trs, None)] {
+            for (slot, strat, ghost) in [
+                (0, Strategy::Naive, Some(trs.matrix)),
+                (1, Strategy::Trs, None),
+            ] {
                 let (rect, response) = viewport(ui, egui::vec2(w, h3d));
-                f.widgets.mark(if slot == 0 { "drift:view-naive" } else { "drift:view-trs" }, rect);
+                f.widgets.mark(
+                    if slot == 0 {
+                        "drift:view-naive"
+                    } else {
+                        "drift:view-trs"
+                    },
+                    rect,
+                );
                 self.orbit.interact(ui, &response);
                 let r = sim.result(strat);
                 if f.has_3d {
                     let mut scene = Scene::new(slot, self.orbit.camera());
                     scene.axes(1.2);
-                    scene.mesh(StaticMesh::Plane, display * r.matrix, crate::view3d::colors::WHITE, Shading::Lit);
+                    scene.mesh(
+                        StaticMesh::Plane,
+                        display * r.matrix,
+                        crate::view3d::colors::WHITE,
+                        Shading::Lit,
+                    );
                     if let Some(g) = ghost {
-                        scene.mesh(StaticMesh::Plane, display * Mat4::from_scale(Vec3::splat(1.001)) * g, [0.55, 0.75, 1.0, 0.22], Shading::Glass);
+                        scene.mesh(
+                            StaticMesh::Plane,
+                            display * Mat4::from_scale(Vec3::splat(1.001)) * g,
+                            [0.55, 0.75, 1.0, 0.22],
+                            Shading::Glass,
+                        );
                     }
                     paint_scene(ui, rect, scene);
                 }
@@ -524,7 +635,10 @@ impl DriftView {
         ui.add_space(6.0);
         ui.horizontal(|ui| {
             ui.label(egui::RichText::new("Relative scale error vs frame (log-log)").strong());
-            ui.checkbox(&mut self.show_orthogonality, "plot orthogonality error instead");
+            ui.checkbox(
+                &mut self.show_orthogonality,
+                "plot orthogonality error instead",
+            );
         });
         let plot_h = (ui.available_height() * 0.55).clamp(180.0, 320.0);
         let show_ortho = self.show_orthogonality;
@@ -532,9 +646,19 @@ impl DriftView {
             .height(plot_h)
             .legend(Legend::default().position(Corner::LeftTop))
             .x_axis_label("frame")
-            .y_axis_label(if show_ortho { "orthogonality error" } else { "relative scale error" })
+            .y_axis_label(if show_ortho {
+                "orthogonality error"
+            } else {
+                "relative scale error"
+            })
             .x_axis_formatter(|m, _| pow10_label(m.value))
-            .y_axis_formatter(|m, _| if (m.value - FLOOR).abs() < 1e-9 { "0".to_owned() } else { pow10_label(m.value) })
+            .y_axis_formatter(|m, _| {
+                if (m.value - FLOOR).abs() < 1e-9 {
+                    "0".to_owned()
+                } else {
+                    pow10_label(m.value)
+                }
+            })
             .include_y(FLOOR)
             .include_y(-1.0)
             .include_x(0.0)
@@ -546,14 +670,28 @@ impl DriftView {
                         .series
                         .iter()
                         .map(|p| {
-                            let e = if show_ortho { p.orthogonality_error } else { p.scale_error };
-                            [(p.frame as f64).log10(), if e > 0.0 { e.log10().max(FLOOR) } else { FLOOR }]
+                            let e = if show_ortho {
+                                p.orthogonality_error
+                            } else {
+                                p.scale_error
+                            };
+                            [
+                                (p.frame as f64).log10(),
+                                if e > 0.0 { e.log10().max(FLOOR) } else { FLOOR },
+                            ]
                         })
                         .collect();
-                    plot.line(Line::new(strategy_title(r.strategy), pts).color(strategy_color(r.strategy)).width(2.0));
+                    plot.line(
+                        Line::new(strategy_title(r.strategy), pts)
+                            .color(strategy_color(r.strategy))
+                            .width(2.0),
+                    );
                 }
                 if !show_ortho {
-                    let seed: PlotPoints<'_> = SEED_TABLE.iter().map(|(rate, frame, _)| [(*frame as f64).log10(), rate.log10()]).collect();
+                    let seed: PlotPoints<'_> = SEED_TABLE
+                        .iter()
+                        .map(|(rate, frame, _)| [(*frame as f64).log10(), rate.log10()])
+                        .collect();
                     plot.points(
                         Points::new("seed's table", seed)
                             .shape(MarkerShape::Diamond)
@@ -581,26 +719,54 @@ impl DriftView {
         }
         let naive = sim.result(Strategy::Naive).table();
         let gs = sim.result(Strategy::GramSchmidt).table();
-        let exact = [Strategy::RotationAndScale, Strategy::QuantizedScale, Strategy::Trs];
+        let exact = [
+            Strategy::RotationAndScale,
+            Strategy::QuantizedScale,
+            Strategy::Trs,
+        ];
         let exact_tables: Vec<_> = exact.iter().map(|s| sim.result(*s).table()).collect();
-        egui::Grid::new("seed_table").striped(true).spacing([14.0, 3.0]).show(ui, |ui| {
-            for h in ["rate", "seed frame", "seed time", "naive frame", "naive at 60 Hz", "Gram-Schmidt frame", "Trs / set_rotation_and_scale / quantized"] {
-                ui.label(egui::RichText::new(h).strong().small());
-            }
-            ui.end_row();
-            for (i, (rate, seed_frame, seed_time)) in SEED_TABLE.iter().enumerate() {
-                ui.monospace(format!("{rate:.5}"));
-                ui.monospace(seed_frame.to_string());
-                ui.monospace(*seed_time);
-                let row = naive[i];
-                ui.monospace(egui::RichText::new(row.frame.map_or("—".to_owned(), |f| f.to_string())).color(strategy_color(Strategy::Naive)));
-                ui.monospace(row.seconds_at_60hz.map_or("—".to_owned(), fmt_duration));
-                ui.monospace(egui::RichText::new(gs[i].frame.map_or("—".to_owned(), |f| f.to_string())).color(strategy_color(Strategy::GramSchmidt)));
-                let reached: Vec<String> = exact_tables.iter().filter_map(|t| t[i].frame.map(|f| f.to_string())).collect();
-                ui.monospace(if reached.is_empty() { "never".to_owned() } else { reached.join(" / ") });
+        egui::Grid::new("seed_table")
+            .striped(true)
+            .spacing([14.0, 3.0])
+            .show(ui, |ui| {
+                for h in [
+                    "rate",
+                    "seed frame",
+                    "seed time",
+                    "naive frame",
+                    "naive at 60 Hz",
+                    "Gram-Schmidt frame",
+                    "Trs / set_rotation_and_scale / quantized",
+                ] {
+                    ui.label(egui::RichText::new(h).strong().small());
+                }
                 ui.end_row();
-            }
-        });
+                for (i, (rate, seed_frame, seed_time)) in SEED_TABLE.iter().enumerate() {
+                    ui.monospace(format!("{rate:.5}"));
+                    ui.monospace(seed_frame.to_string());
+                    ui.monospace(*seed_time);
+                    let row = naive[i];
+                    ui.monospace(
+                        egui::RichText::new(row.frame.map_or("—".to_owned(), |f| f.to_string()))
+                            .color(strategy_color(Strategy::Naive)),
+                    );
+                    ui.monospace(row.seconds_at_60hz.map_or("—".to_owned(), fmt_duration));
+                    ui.monospace(
+                        egui::RichText::new(gs[i].frame.map_or("—".to_owned(), |f| f.to_string()))
+                            .color(strategy_color(Strategy::GramSchmidt)),
+                    );
+                    let reached: Vec<String> = exact_tables
+                        .iter()
+                        .filter_map(|t| t[i].frame.map(|f| f.to_string()))
+                        .collect();
+                    ui.monospace(if reached.is_empty() {
+                        "never".to_owned()
+                    } else {
+                        reached.join(" / ")
+                    });
+                    ui.end_row();
+                }
+            });
         ui.label(
             egui::RichText::new(format!(
                 "— = not reached in the {} frames run so far. Fast-forward to fill the table.",
@@ -613,20 +779,29 @@ impl DriftView {
 
     fn summary(&self, ui: &mut egui::Ui, sim: &Simulator) {
         ui.label(egui::RichText::new("Strategies").strong());
-        egui::Grid::new("drift_summary").striped(true).spacing([14.0, 3.0]).show(ui, |ui| {
-            for h in ["strategy", "verdict", "max scale error", "max matrix column error", "max orthogonality error"] {
-                ui.label(egui::RichText::new(h).strong().small());
-            }
-            ui.end_row();
-            for r in sim.strategy_results() {
-                ui.colored_label(strategy_color(r.strategy), strategy_title(r.strategy));
-                ui.label(egui::RichText::new(seed_verdict(r.strategy)).small());
-                ui.monospace(sci(r.max_scale_error));
-                ui.monospace(sci(r.max_matrix_scale_error));
-                ui.monospace(sci(r.max_orthogonality_error));
+        egui::Grid::new("drift_summary")
+            .striped(true)
+            .spacing([14.0, 3.0])
+            .show(ui, |ui| {
+                for h in [
+                    "strategy",
+                    "verdict",
+                    "max scale error",
+                    "max matrix column error",
+                    "max orthogonality error",
+                ] {
+                    ui.label(egui::RichText::new(h).strong().small());
+                }
                 ui.end_row();
-            }
-        });
+                for r in sim.strategy_results() {
+                    ui.colored_label(strategy_color(r.strategy), strategy_title(r.strategy));
+                    ui.label(egui::RichText::new(seed_verdict(r.strategy)).small());
+                    ui.monospace(sci(r.max_scale_error));
+                    ui.monospace(sci(r.max_matrix_scale_error));
+                    ui.monospace(sci(r.max_orthogonality_error));
+                    ui.end_row();
+                }
+            });
         ui.label(
             egui::RichText::new(
                 "Scale error: the scale each strategy will use next frame, against frame 0. The matrix column error of the drift-free strategies is one rounding of the f32 matrix, not accumulated.",
@@ -657,7 +832,7 @@ pub fn fmt_int(n: u64) -> String {
     let mut out = String::new();
     for (i, ch) in s.chars().enumerate() {
         if i > 0 && (s.len() - i).is_multiple_of(3) {
-            out.push('\u{2009}');
+            out.push(',');
         }
         out.push(ch);
     }
@@ -682,7 +857,7 @@ mod tests {
 
     #[test]
     fn formats() {
-        assert_eq!(fmt_int(1_234_567), "1\u{2009}234\u{2009}567");
+        assert_eq!(fmt_int(1_234_567), "1,234,567");
         assert_eq!(fmt_int(12), "12");
         assert_eq!(fmt_duration(202.0 / 60.0), "3 s");
         assert_eq!(pow10_label(3.0), "1e3");

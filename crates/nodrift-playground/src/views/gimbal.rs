@@ -107,8 +107,17 @@ fn rings(order: EulerOrder, [a, b, c]: [f32; 3]) -> [Ring; 3] {
     let frames = [outer, middle, inner];
     core::array::from_fn(|k| {
         let axis = axes[idx[k]];
-        let parent = if k == 0 { Quat::IDENTITY } else { frames[k - 1] };
-        Ring { frame: frames[k], axis_world: rotate(parent, axis_vec(axis)), axis, angle: idx[k] }
+        let parent = if k == 0 {
+            Quat::IDENTITY
+        } else {
+            frames[k - 1]
+        };
+        Ring {
+            frame: frames[k],
+            axis_world: rotate(parent, axis_vec(axis)),
+            axis,
+            angle: idx[k],
+        }
     })
 }
 
@@ -118,7 +127,12 @@ fn mix(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
 
 impl GimbalView {
     fn q(&self) -> Quat {
-        euler::from_euler(self.order, rad(self.angles[0]), rad(self.angles[1]), rad(self.angles[2]))
+        euler::from_euler(
+            self.order,
+            rad(self.angles[0]),
+            rad(self.angles[1]),
+            rad(self.angles[2]),
+        )
     }
 
     /// Numbers for the test hook.
@@ -126,8 +140,14 @@ impl GimbalView {
     pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
         let q = self.q();
         vec![
-            ("locked", f64::from(u8::from(euler::is_gimbal_locked(self.order, q)))),
-            ("lockDistance", f64::from(euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN))),
+            (
+                "locked",
+                f64::from(u8::from(euler::is_gimbal_locked(self.order, q))),
+            ),
+            (
+                "lockDistance",
+                f64::from(euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN)),
+            ),
             ("a", f64::from(self.angles[0])),
             ("b", f64::from(self.angles[1])),
             ("c", f64::from(self.angles[2])),
@@ -158,7 +178,10 @@ impl GimbalView {
         if let Some(a) = p.floats::<3>("angles") {
             self.angles = a;
         }
-        if let Some(b) = p.floats::<4>("ball").and_then(|b| nodrift::quat::normalize(Quat::from_array(b)).ok()) {
+        if let Some(b) = p
+            .floats::<4>("ball")
+            .and_then(|b| nodrift::quat::normalize(Quat::from_array(b)).ok())
+        {
             self.ball = b;
             self.follow = false;
         } else {
@@ -181,9 +204,11 @@ impl GimbalView {
                 self.ball = self.q();
             }
         }
-        egui::Panel::left("gimbal_controls").default_size(330.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
-        });
+        egui::Panel::left("gimbal_controls")
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
+            });
         egui::CentralPanel::no_frame().show(ui, |ui| self.scenes(ui, f));
         self.animate
     }
@@ -199,16 +224,24 @@ impl GimbalView {
             f.widgets.mark("gimbal:order", r.rect);
             changed |= r.changed();
             ui.label(
-                egui::RichText::new(if self.order.is_extrinsic() { "extrinsic: world axes" } else { "intrinsic: body axes" })
-                    .small()
-                    .weak(),
+                egui::RichText::new(if self.order.is_extrinsic() {
+                    "extrinsic: world axes"
+                } else {
+                    "intrinsic: body axes"
+                })
+                .small()
+                .weak(),
             );
         });
         let axes = self.order.axes();
         let [lo, hi] = self.order.singular_middle_angles().map(deg);
         for (i, axis) in axes.into_iter().enumerate() {
             let range = if i == 1 {
-                if self.order.is_proper() { 0.0..=180.0 } else { -90.0..=90.0 }
+                if self.order.is_proper() {
+                    0.0..=180.0
+                } else {
+                    -90.0..=90.0
+                }
             } else {
                 -180.0..=180.0
             };
@@ -218,7 +251,8 @@ impl GimbalView {
                     .suffix("°")
                     .text(format!("{} about {}", angle_letter(i), axis_name(axis))),
             );
-            f.widgets.mark(&format!("gimbal:slider-{}", angle_letter(i)), r.rect);
+            f.widgets
+                .mark(&format!("gimbal:slider-{}", angle_letter(i)), r.rect);
             changed |= r.changed();
         }
         ui.horizontal(|ui| {
@@ -246,17 +280,26 @@ impl GimbalView {
         let dist = euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN);
         let locked = euler::is_gimbal_locked(self.order, q);
         let rs = rings(self.order, self.angles.map(rad));
-        let outer_inner = rs[0].axis_world.dot(rs[2].axis_world).clamp(-1.0, 1.0).acos();
+        let outer_inner = rs[0]
+            .axis_world
+            .dot(rs[2].axis_world)
+            .clamp(-1.0, 1.0)
+            .acos();
         let outer_inner = deg(outer_inner.min(core::f32::consts::PI - outer_inner));
-        ui.label(format!("distance from lock (middle angle): {:.3}°", deg(dist)));
-        ui.label(format!("angle between ring 1 and ring 3 axes: {outer_inner:.3}°"));
+        ui.label(format!(
+            "distance from lock (middle angle): {:.3}°",
+            deg(dist)
+        ));
+        ui.label(format!(
+            "angle between ring 1 and ring 3 axes: {outer_inner:.3}°"
+        ));
         if locked {
             egui::Frame::group(ui.style()).fill(egui::Color32::from_rgb(70, 30, 20)).show(ui, |ui| {
                 ui.colored_label(egui::Color32::from_rgb(255, 170, 80), egui::RichText::new("GIMBAL LOCK").strong());
                 let (o, i) = (&rs[0], &rs[2]);
                 // Same direction: turning either ring by +x turns the plane alike, so only the
                 // sum counts; opposite: only the difference.
-                let combo = if o.axis_world.dot(i.axis_world) > 0.0 { "a + c" } else { "a − c" };
+                let combo = if o.axis_world.dot(i.axis_world) > 0.0 { "a + c" } else { "a - c" };
                 ui.label(format!(
                     "Ring 1 ({}, angle {}) and ring 3 ({}, angle {}) now turn about the same line. Moving {} or {} does the same thing; only {combo} matters. Three sliders, two degrees of freedom.",
                     axis_name(o.axis),
@@ -294,12 +337,17 @@ impl GimbalView {
         ui.separator();
         ui.label(egui::RichText::new("Quaternion (right view)").strong());
         ui.label("Drag the right view to turn the plane with an arcball: each drag composes a small rotation onto a quaternion. Every orientation is reachable in every direction; there is no singular point.");
-        changed = ui.checkbox(&mut self.follow, "follow the sliders").changed();
+        changed = ui
+            .checkbox(&mut self.follow, "follow the sliders")
+            .changed();
         if changed && self.follow {
             self.ball = self.q();
         }
         let b = self.ball;
-        ui.monospace(format!("q = [{:+.4}, {:+.4}, {:+.4}, {:+.4}]", b.x, b.y, b.z, b.w));
+        ui.monospace(format!(
+            "q = [{:+.4}, {:+.4}, {:+.4}, {:+.4}]",
+            b.x, b.y, b.z, b.w
+        ));
         match euler::to_euler(self.order, b) {
             Ok(e) => {
                 ui.monospace(format!(
@@ -349,10 +397,16 @@ impl GimbalView {
                 scene.axes(0.6);
                 let rs = rings(self.order, self.angles.map(rad));
                 let radii = [1.75, 1.5, 1.25];
-                let pulse = if locked { 0.75 + 0.25 * (time * 6.0).sin() } else { 1.0 };
+                let pulse = if locked {
+                    0.75 + 0.25 * (time * 6.0).sin()
+                } else {
+                    1.0
+                };
                 for (k, ring) in rs.iter().enumerate() {
-                    let align = nodrift::interp::from_rotation_arc(Vec3::Z, axis_vec(ring.axis)).unwrap_or(Quat::IDENTITY);
-                    let model = rot4(ring.frame) * rot4(align) * Mat4::from_scale(Vec3::splat(radii[k]));
+                    let align = nodrift::interp::from_rotation_arc(Vec3::Z, axis_vec(ring.axis))
+                        .unwrap_or(Quat::IDENTITY);
+                    let model =
+                        rot4(ring.frame) * rot4(align) * Mat4::from_scale(Vec3::splat(radii[k]));
                     let mut color = axis_color(ring.axis);
                     if k != 1 {
                         color = mix(color, colors::AMBER, near);
@@ -366,17 +420,32 @@ impl GimbalView {
                     let rod_color = mix(color, [1.0, 1.0, 1.0, 1.0], 0.2);
                     scene.rod(-half, half, 0.018, rod_color, Shading::Lit);
                 }
-                scene.mesh(StaticMesh::Plane, rot4(q) * Mat4::from_scale(Vec3::splat(0.95)), colors::WHITE, Shading::Lit);
+                scene.mesh(
+                    StaticMesh::Plane,
+                    rot4(q) * Mat4::from_scale(Vec3::splat(0.95)),
+                    colors::WHITE,
+                    Shading::Lit,
+                );
                 if near > 0.0 {
                     let lost = rs[0].axis_world.cross(rs[1].axis_world).normalize_or_zero();
-                    let len = 1.1 * near.max(0.3);
-                    let c = mix(colors::AMBER, colors::RED, if locked { pulse } else { near });
-                    scene.arrow(Vec3::ZERO, lost * len, 0.035, c);
-                    scene.arrow(Vec3::ZERO, -lost * len, 0.035, c);
+                    // Long and thick enough to stick out of the plane and the rings.
+                    let len = 2.0 * near.max(0.3);
+                    let c = mix(
+                        colors::AMBER,
+                        colors::RED,
+                        if locked { pulse } else { near },
+                    );
+                    scene.arrow(Vec3::ZERO, lost * len, 0.05, c);
+                    scene.arrow(Vec3::ZERO, -lost * len, 0.05, c);
                 }
                 paint_scene(ui, rect, scene);
             }
-            caption(ui, rect, &format!("Euler angles, {} (drag to orbit)", self.order), egui::Color32::from_gray(220));
+            caption(
+                ui,
+                rect,
+                &format!("Euler angles, {} (drag to orbit)", self.order),
+                egui::Color32::from_gray(220),
+            );
             if locked {
                 ui.painter().text(
                     rect.center_top() + egui::vec2(0.0, 28.0),
@@ -392,7 +461,9 @@ impl GimbalView {
             f.widgets.mark("gimbal:arcball", rect);
             let cam = self.orbit.camera();
             if response.drag_started() {
-                self.drag_from = response.interact_pointer_pos().map(|p| arcball_vector(rect, p, &cam));
+                self.drag_from = response
+                    .interact_pointer_pos()
+                    .map(|p| arcball_vector(rect, p, &cam));
             }
             if response.dragged()
                 && let (Some(from), Some(pos)) = (self.drag_from, response.interact_pointer_pos())
@@ -412,15 +483,34 @@ impl GimbalView {
             if f.has_3d {
                 let mut scene = Scene::new(11, cam);
                 scene.axes(0.6);
-                scene.mesh(StaticMesh::Sphere, Mat4::from_scale(Vec3::splat(1.45)), [0.45, 0.6, 0.9, 0.12], Shading::Glass);
-                scene.mesh(StaticMesh::Plane, rot4(self.ball) * Mat4::from_scale(Vec3::splat(0.95)), colors::WHITE, Shading::Lit);
+                scene.mesh(
+                    StaticMesh::Sphere,
+                    Mat4::from_scale(Vec3::splat(1.45)),
+                    [0.45, 0.6, 0.9, 0.12],
+                    Shading::Glass,
+                );
+                scene.mesh(
+                    StaticMesh::Plane,
+                    rot4(self.ball) * Mat4::from_scale(Vec3::splat(0.95)),
+                    colors::WHITE,
+                    Shading::Lit,
+                );
                 // The body axes of the quaternion's frame.
-                for (v, c) in [(Vec3::X, axis_color(Axis::X)), (Vec3::Y, axis_color(Axis::Y)), (Vec3::Z, axis_color(Axis::Z))] {
+                for (v, c) in [
+                    (Vec3::X, axis_color(Axis::X)),
+                    (Vec3::Y, axis_color(Axis::Y)),
+                    (Vec3::Z, axis_color(Axis::Z)),
+                ] {
                     scene.arrow(Vec3::ZERO, rotate(self.ball, v) * 1.3, 0.02, c);
                 }
                 paint_scene(ui, rect, scene);
             }
-            caption(ui, rect, "Quaternion (drag to turn: arcball)", egui::Color32::from_gray(220));
+            caption(
+                ui,
+                rect,
+                "Quaternion (drag to turn: arcball)",
+                egui::Color32::from_gray(220),
+            );
         });
     }
 }
@@ -431,7 +521,11 @@ fn arcball_vector(rect: egui::Rect, p: egui::Pos2, cam: &crate::render::Camera) 
     let x = (p.x - rect.center().x) / r;
     let y = -(p.y - rect.center().y) / r;
     let d2 = x * x + y * y;
-    let (x, y, z) = if d2 <= 1.0 { (x, y, (1.0 - d2).sqrt()) } else { (x / d2.sqrt(), y / d2.sqrt(), 0.0) };
+    let (x, y, z) = if d2 <= 1.0 {
+        (x, y, (1.0 - d2).sqrt())
+    } else {
+        (x / d2.sqrt(), y / d2.sqrt(), 0.0)
+    };
     let forward = (cam.target - cam.eye).normalize();
     let right = forward.cross(cam.up).normalize();
     let up = right.cross(forward);
@@ -449,10 +543,16 @@ mod tests {
             let rs = rings(order, [0.4, hi, -0.7]);
             let cos = rs[0].axis_world.dot(rs[2].axis_world).abs();
             assert!((cos - 1.0).abs() < 1e-5, "{order}: {cos}");
-            assert!(euler::is_gimbal_locked(order, euler::from_euler(order, 0.4, hi, -0.7)), "{order}");
+            assert!(
+                euler::is_gimbal_locked(order, euler::from_euler(order, 0.4, hi, -0.7)),
+                "{order}"
+            );
             // Away from it they are not aligned.
             let rs = rings(order, [0.4, hi - 0.5, -0.7]);
-            assert!(rs[0].axis_world.dot(rs[2].axis_world).abs() < 0.99, "{order}");
+            assert!(
+                rs[0].axis_world.dot(rs[2].axis_world).abs() < 0.99,
+                "{order}"
+            );
         }
     }
 
@@ -461,7 +561,10 @@ mod tests {
         for order in EulerOrder::ALL {
             let rs = rings(order, [0.3, 0.5, 0.7]);
             let q = euler::from_euler(order, 0.3, 0.5, 0.7);
-            assert!(nodrift::quat::angle_between(rs[2].frame, q).unwrap_or(1.0) < 1e-6, "{order}");
+            assert!(
+                nodrift::quat::angle_between(rs[2].frame, q).unwrap_or(1.0) < 1e-6,
+                "{order}"
+            );
         }
     }
 

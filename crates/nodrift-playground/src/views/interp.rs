@@ -95,7 +95,10 @@ struct Analysis {
 
 impl InterpView {
     fn key_quats(&self) -> Vec<Quat> {
-        self.keys.iter().map(|k| euler::from_euler(self.order, rad(k[0]), rad(k[1]), rad(k[2]))).collect()
+        self.keys
+            .iter()
+            .map(|k| euler::from_euler(self.order, rad(k[0]), rad(k[1]), rad(k[2])))
+            .collect()
     }
 
     /// The orientation of `method` at global `t` in [0, 1].
@@ -114,7 +117,9 @@ impl InterpView {
             }
             Method::Slerp => nodrift::interp::slerp(k(i), k(i + 1), s),
             Method::Nlerp => nodrift::interp::nlerp(k(i), k(i + 1), s),
-            Method::Squad => nodrift::interp::squad(k(i.saturating_sub(1)), k(i), k(i + 1), k(i + 2), s),
+            Method::Squad => {
+                nodrift::interp::squad(k(i.saturating_sub(1)), k(i), k(i + 1), k(i + 2), s)
+            }
         };
         result.unwrap_or(Quat::IDENTITY)
     }
@@ -125,15 +130,28 @@ impl InterpView {
         let mut lengths = Vec::new();
         let mut speeds = Vec::new();
         for m in Method::ALL {
-            let qs: Vec<Quat> = (0..=SAMPLES).map(|j| self.eval(m, &key_quats, j as f32 / SAMPLES as f32)).collect();
-            let steps: Vec<f32> =
-                qs.windows(2).map(|w| nodrift::quat::angle_between(w[0], w[1]).unwrap_or(0.0)).collect();
+            let qs: Vec<Quat> = (0..=SAMPLES)
+                .map(|j| self.eval(m, &key_quats, j as f32 / SAMPLES as f32))
+                .collect();
+            let steps: Vec<f32> = qs
+                .windows(2)
+                .map(|w| nodrift::quat::angle_between(w[0], w[1]).unwrap_or(0.0))
+                .collect();
             lengths.push(steps.iter().sum());
             speeds.push(steps.iter().map(|a| a * SAMPLES as f32).collect());
             samples.push(qs);
         }
-        let geodesic = key_quats.windows(2).map(|w| nodrift::quat::angle_between(w[0], w[1]).unwrap_or(0.0)).sum();
-        Analysis { samples, lengths, speeds, geodesic, key_quats }
+        let geodesic = key_quats
+            .windows(2)
+            .map(|w| nodrift::quat::angle_between(w[0], w[1]).unwrap_or(0.0))
+            .sum();
+        Analysis {
+            samples,
+            lengths,
+            speeds,
+            geodesic,
+            key_quats,
+        }
     }
 
     /// Numbers for the test hook.
@@ -171,7 +189,10 @@ impl InterpView {
         if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
             self.order = o;
         }
-        let keys: Vec<[f32; 3]> = ["k0", "k1", "k2", "k3"].iter().map_while(|k| p.floats::<3>(k)).collect();
+        let keys: Vec<[f32; 3]> = ["k0", "k1", "k2", "k3"]
+            .iter()
+            .map_while(|k| p.floats::<3>(k))
+            .collect();
         if keys.len() >= 2 {
             self.keys = keys;
         }
@@ -192,9 +213,11 @@ impl InterpView {
                 self.t = 0.0;
             }
         }
-        egui::Panel::left("interp_controls").default_size(320.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
-        });
+        egui::Panel::left("interp_controls")
+            .default_size(320.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
+            });
         let analysis = self.analyse();
         egui::CentralPanel::no_frame().show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.content(ui, f, &analysis));
@@ -207,7 +230,7 @@ impl InterpView {
         ui.label("The same keys, four ways. Euler lerp blends the three angles; slerp follows the great circle at constant speed; nlerp follows it at varying speed; squad bends smoothly through every key.");
         ui.add_space(6.0);
         ui.horizontal(|ui| {
-            let r = ui.button(if self.playing { "⏸ Pause" } else { "▶ Play" });
+            let r = ui.button(if self.playing { "Pause" } else { "Play" });
             f.widgets.mark("interp:play", r.rect);
             if r.clicked() {
                 self.playing = !self.playing;
@@ -218,7 +241,11 @@ impl InterpView {
                 self.playing = false;
             }
         });
-        ui.add(egui::Slider::new(&mut self.seconds_per_pass, 1.0..=30.0).text("seconds per pass").logarithmic(true));
+        ui.add(
+            egui::Slider::new(&mut self.seconds_per_pass, 1.0..=30.0)
+                .text("seconds per pass")
+                .logarithmic(true),
+        );
         ui.separator();
         ui.horizontal(|ui| {
             ui.label("keys as Euler angles, order");
@@ -231,7 +258,12 @@ impl InterpView {
             ui.horizontal(|ui| {
                 ui.label(format!("key {i}"));
                 for c in 0..3 {
-                    ui.add(egui::DragValue::new(&mut key[c]).speed(1.0).suffix("°").prefix(format!("{} ", axes[c])));
+                    ui.add(
+                        egui::DragValue::new(&mut key[c])
+                            .speed(1.0)
+                            .suffix("°")
+                            .prefix(format!("{} ", axes[c])),
+                    );
                 }
                 if i >= 2 && ui.small_button("remove").clicked() {
                     remove = Some(i);
@@ -246,13 +278,17 @@ impl InterpView {
             f.widgets.mark("interp:add-key", r.rect);
             if r.clicked() {
                 let last = self.keys.last().copied().unwrap_or_default();
-                self.keys.push([last[0] + 60.0, -last[1] * 0.5, last[2] - 45.0]);
+                self.keys
+                    .push([last[0] + 60.0, -last[1] * 0.5, last[2] - 45.0]);
             }
         }
         ui.label(egui::RichText::new("presets").strong());
         ui.horizontal_wrapped(|ui| {
             if ui.button("three keys").clicked() {
-                *self = Self { orbit: self.orbit, ..Self::default() };
+                *self = Self {
+                    orbit: self.orbit,
+                    ..Self::default()
+                };
             }
             let r = ui.button("the long way round");
             f.widgets.mark("interp:preset-long", r.rect);
@@ -274,9 +310,16 @@ impl InterpView {
     fn content(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>, a: &Analysis) {
         let w = ((ui.available_width() - 18.0) / 4.0).max(120.0);
         let h = w.min(ui.available_height() * 0.5).max(160.0);
-        let cur: Vec<Quat> = Method::ALL.iter().map(|m| self.eval(*m, &a.key_quats, self.t)).collect();
+        let cur: Vec<Quat> = Method::ALL
+            .iter()
+            .map(|m| self.eval(*m, &a.key_quats, self.t))
+            .collect();
         // Nose paths on the sphere, all methods (each view shows its own as a tube).
-        let noses: Vec<Vec<Vec3>> = a.samples.iter().map(|qs| qs.iter().map(|q| rotate(*q, Vec3::X) * SPHERE).collect()).collect();
+        let noses: Vec<Vec<Vec3>> = a
+            .samples
+            .iter()
+            .map(|qs| qs.iter().map(|q| rotate(*q, Vec3::X) * SPHERE).collect())
+            .collect();
         ui.horizontal(|ui| {
             for (mi, m) in Method::ALL.into_iter().enumerate() {
                 let (rect, response) = viewport(ui, egui::vec2(w, h));
@@ -284,7 +327,12 @@ impl InterpView {
                 self.orbit.interact(ui, &response);
                 if f.has_3d {
                     let mut scene = Scene::new(20 + mi as u32, self.orbit.camera());
-                    scene.mesh(StaticMesh::Plane, rot4(cur[mi]) * Mat4::from_scale(Vec3::splat(0.95)), colors::WHITE, Shading::Lit);
+                    scene.mesh(
+                        StaticMesh::Plane,
+                        rot4(cur[mi]) * Mat4::from_scale(Vec3::splat(0.95)),
+                        colors::WHITE,
+                        Shading::Lit,
+                    );
                     let color = rgba(m.color());
                     let mut tube = Mesh::default();
                     let cols = vec![[color[0], color[1], color[2]]; noses[mi].len()];
@@ -292,18 +340,34 @@ impl InterpView {
                     scene.triangles(&tube, colors::WHITE, Shading::Lit);
                     for (oi, other) in noses.iter().enumerate() {
                         if oi != mi {
-                            let segs: Vec<Vec3> = other.windows(2).flat_map(|w| [w[0], w[1]]).collect();
+                            let segs: Vec<Vec3> =
+                                other.windows(2).flat_map(|w| [w[0], w[1]]).collect();
                             let c = rgba(Method::ALL[oi].color());
                             scene.lines(&segs, [c[0] * 0.5, c[1] * 0.5, c[2] * 0.5, 0.5]);
                         }
                     }
                     for k in &a.key_quats {
                         let p = rotate(*k, Vec3::X) * SPHERE;
-                        scene.mesh(StaticMesh::Sphere, Mat4::from_translation(p) * Mat4::from_scale(Vec3::splat(0.06)), colors::WHITE, Shading::Lit);
+                        scene.mesh(
+                            StaticMesh::Sphere,
+                            Mat4::from_translation(p) * Mat4::from_scale(Vec3::splat(0.06)),
+                            colors::WHITE,
+                            Shading::Lit,
+                        );
                     }
                     let nose = rotate(cur[mi], Vec3::X) * SPHERE;
-                    scene.mesh(StaticMesh::Sphere, Mat4::from_translation(nose) * Mat4::from_scale(Vec3::splat(0.075)), color, Shading::Lit);
-                    scene.mesh(StaticMesh::Sphere, Mat4::from_scale(Vec3::splat(SPHERE)), [0.5, 0.6, 0.8, 0.13], Shading::Glass);
+                    scene.mesh(
+                        StaticMesh::Sphere,
+                        Mat4::from_translation(nose) * Mat4::from_scale(Vec3::splat(0.075)),
+                        color,
+                        Shading::Lit,
+                    );
+                    scene.mesh(
+                        StaticMesh::Sphere,
+                        Mat4::from_scale(Vec3::splat(SPHERE)),
+                        [0.5, 0.6, 0.8, 0.13],
+                        Shading::Glass,
+                    );
                     paint_scene(ui, rect, scene);
                 }
                 caption(ui, rect, m.name(), m.color());
@@ -330,8 +394,11 @@ impl InterpView {
             .allow_scroll(false)
             .show(ui, |plot| {
                 for (mi, m) in Method::ALL.into_iter().enumerate() {
-                    let pts: PlotPoints<'_> =
-                        a.speeds[mi].iter().enumerate().map(|(j, s)| [(j as f64 + 0.5) / SAMPLES as f64, f64::from(*s)]).collect();
+                    let pts: PlotPoints<'_> = a.speeds[mi]
+                        .iter()
+                        .enumerate()
+                        .map(|(j, s)| [(j as f64 + 0.5) / SAMPLES as f64, f64::from(*s)])
+                        .collect();
                     plot.line(Line::new(m.name(), pts).color(m.color()).width(2.0));
                 }
                 plot.vline(VLine::new("t", f64::from(t)).color(egui::Color32::from_gray(160)));
@@ -339,22 +406,39 @@ impl InterpView {
         f.widgets.mark("interp:plot", response.response.rect);
         ui.add_space(6.0);
         ui.label(egui::RichText::new("Path length against the geodesic").strong());
-        egui::Grid::new("lengths").striped(true).spacing([16.0, 3.0]).show(ui, |ui| {
-            for h in ["method", "path (rad)", "geodesic through the keys (rad)", "excess", "speed min … max"] {
-                ui.label(egui::RichText::new(h).strong().small());
-            }
-            ui.end_row();
-            for (mi, m) in Method::ALL.into_iter().enumerate() {
-                ui.colored_label(m.color(), m.name());
-                ui.monospace(format!("{:.4}", a.lengths[mi]));
-                ui.monospace(format!("{:.4}", a.geodesic));
-                let excess = if a.geodesic > 0.0 { (a.lengths[mi] / a.geodesic - 1.0) * 100.0 } else { 0.0 };
-                ui.monospace(format!("{excess:+.2} %"));
-                let (lo, hi) = a.speeds[mi].iter().fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| (lo.min(*s), hi.max(*s)));
-                ui.monospace(format!("{lo:.3} … {hi:.3}"));
+        egui::Grid::new("lengths")
+            .striped(true)
+            .spacing([16.0, 3.0])
+            .show(ui, |ui| {
+                for h in [
+                    "method",
+                    "path (rad)",
+                    "geodesic through the keys (rad)",
+                    "excess",
+                    "speed min to max",
+                ] {
+                    ui.label(egui::RichText::new(h).strong().small());
+                }
                 ui.end_row();
-            }
-        });
+                for (mi, m) in Method::ALL.into_iter().enumerate() {
+                    ui.colored_label(m.color(), m.name());
+                    ui.monospace(format!("{:.4}", a.lengths[mi]));
+                    ui.monospace(format!("{:.4}", a.geodesic));
+                    let excess = if a.geodesic > 0.0 {
+                        (a.lengths[mi] / a.geodesic - 1.0) * 100.0
+                    } else {
+                        0.0
+                    };
+                    ui.monospace(format!("{excess:+.2} %"));
+                    let (lo, hi) = a.speeds[mi]
+                        .iter()
+                        .fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| {
+                            (lo.min(*s), hi.max(*s))
+                        });
+                    ui.monospace(format!("{lo:.3} to {hi:.3}"));
+                    ui.end_row();
+                }
+            });
         ui.label(
             egui::RichText::new("Slerp's speed is constant on each segment and its path is the geodesic; nlerp takes the same path at a varying speed; Euler lerp takes a longer, curved path; squad trades a little length for a smooth turn through the keys.")
                 .small()
@@ -371,26 +455,43 @@ mod tests {
     fn slerp_is_the_geodesic_and_euler_lerp_is_longer() {
         let v = InterpView::default();
         let a = v.analyse();
-        assert!((a.lengths[1] - a.geodesic).abs() < 1e-3, "{} vs {}", a.lengths[1], a.geodesic);
+        assert!(
+            (a.lengths[1] - a.geodesic).abs() < 1e-3,
+            "{} vs {}",
+            a.lengths[1],
+            a.geodesic
+        );
         assert!((a.lengths[2] - a.geodesic).abs() < 1e-3);
         assert!(a.lengths[0] > a.geodesic + 0.05);
     }
 
     #[test]
     fn slerp_speed_is_constant_per_segment_with_two_keys() {
-        let mut v = InterpView::default();
-        v.keys = vec![[0.0, 0.0, 0.0], [120.0, 40.0, 10.0]];
+        let v = InterpView {
+            keys: vec![[0.0, 0.0, 0.0], [120.0, 40.0, 10.0]],
+            ..Default::default()
+        };
         let a = v.analyse();
-        let (lo, hi) = a.speeds[1].iter().fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| (lo.min(*s), hi.max(*s)));
+        let (lo, hi) = a.speeds[1]
+            .iter()
+            .fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| {
+                (lo.min(*s), hi.max(*s))
+            });
         assert!((hi - lo) / hi < 1e-3, "{lo} {hi}");
-        let (lo, hi) = a.speeds[2].iter().fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| (lo.min(*s), hi.max(*s)));
+        let (lo, hi) = a.speeds[2]
+            .iter()
+            .fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| {
+                (lo.min(*s), hi.max(*s))
+            });
         assert!((hi - lo) / hi > 0.05, "nlerp speed should vary: {lo} {hi}");
     }
 
     #[test]
     fn long_way_round() {
-        let mut v = InterpView::default();
-        v.keys = vec![[170.0, 10.0, 0.0], [-170.0, 10.0, 0.0]];
+        let v = InterpView {
+            keys: vec![[170.0, 10.0, 0.0], [-170.0, 10.0, 0.0]],
+            ..Default::default()
+        };
         let a = v.analyse();
         assert!(a.geodesic < 0.4);
         assert!(a.lengths[0] > 5.0);

@@ -36,23 +36,37 @@ pub fn deg(rad: f32) -> f32 {
 /// A number in scientific notation for error readouts: `0` when exactly zero.
 #[must_use]
 pub fn sci(v: f64) -> String {
-    if v == 0.0 { "0 (exact)".to_owned() } else { format!("{v:.2e}") }
+    if v == 0.0 {
+        "0 (exact)".to_owned()
+    } else {
+        format!("{v:.2e}")
+    }
 }
 
 /// A combo box of the 24 Euler orders.
-pub fn order_picker(ui: &mut egui::Ui, id: &str, order: &mut nodrift::euler::EulerOrder) -> egui::Response {
+pub fn order_picker(
+    ui: &mut egui::Ui,
+    id: &str,
+    order: &mut nodrift::euler::EulerOrder,
+) -> egui::Response {
     let mut changed = false;
     let mut r = egui::ComboBox::from_id_salt(id)
         .selected_text(order.to_string())
         .width(90.0)
         .show_ui(ui, |ui| {
             ui.label(egui::RichText::new("intrinsic (body axes)").weak());
-            for o in nodrift::euler::EulerOrder::ALL.iter().filter(|o| !o.is_extrinsic()) {
+            for o in nodrift::euler::EulerOrder::ALL
+                .iter()
+                .filter(|o| !o.is_extrinsic())
+            {
                 changed |= ui.selectable_value(order, *o, o.to_string()).changed();
             }
             ui.separator();
             ui.label(egui::RichText::new("extrinsic (world axes)").weak());
-            for o in nodrift::euler::EulerOrder::ALL.iter().filter(|o| o.is_extrinsic()) {
+            for o in nodrift::euler::EulerOrder::ALL
+                .iter()
+                .filter(|o| o.is_extrinsic())
+            {
                 changed |= ui.selectable_value(order, *o, o.to_string()).changed();
             }
         })
