@@ -74,3 +74,36 @@ export const chromiumArgs = [
   "--disable-quic",
   "--no-first-run",
 ];
+
+/** Runs a command, streaming its output live and also returning it; exits when it fails. */
+export async function runTee(cmd, args, options = {}) {
+  const { spawn } = await import("node:child_process");
+  const shown = [cmd, ...args].join(" ");
+  console.log(`\n$ ${shown}`);
+  return new Promise((resolve) => {
+    const child = spawn(cmd, args, { cwd: root, stdio: ["ignore", "pipe", "pipe"], ...options });
+    let out = "";
+    const keep = (stream, sink) => stream.on("data", (chunk) => {
+      out += chunk;
+      sink.write(chunk);
+    });
+    keep(child.stdout, process.stdout);
+    keep(child.stderr, process.stderr);
+    child.on("error", (e) => fail(`could not start \`${shown}\`: ${e.message}`));
+    child.on("close", (code) => {
+      if (code !== 0) fail(`\`${shown}\` failed with exit code ${code}`);
+      resolve(out);
+    });
+  });
+}
+
+/** How many tests an output says passed: cargo / wasm-bindgen-test, node:test and our own lines. */
+export function countPassed(out) {
+  const sum = (re) => [...out.matchAll(re)].reduce((n, m) => n + Number(m[1]), 0);
+  return (
+    sum(/test result: ok\. (\d+) passed/g) +
+    sum(/^ℹ pass (\d+)$/gm) +
+    sum(/: (\d+) checks passed/g) +
+    sum(/e2e: (\d+) passed, 0 failed/g)
+  );
+}

@@ -2,7 +2,7 @@
 // Set-up first (installs what is missing), then Rust checks, then the browser and package tests.
 import { existsSync } from "node:fs";
 import { join } from "node:path";
-import { chromedriver, fail, root, run, runCapture } from "./lib.mjs";
+import { chromedriver, countPassed, fail, root, run, runTee } from "./lib.mjs";
 
 const started = Date.now();
 const wasm = ["--target", "wasm32-unknown-unknown"];
@@ -15,18 +15,20 @@ run("cargo", ["clippy", "--workspace", "--all-targets", "--exclude", "nodrift-pl
 run("cargo", ["clippy", "--workspace", "--all-targets", ...wasm, "--", "-D", "warnings"]);
 
 // The core: unit, property, accuracy and doc tests natively, then the same bodies in Chromium.
-run("cargo", ["test", "-p", "nodrift"]);
-browserTests("crates/nodrift");
+let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
+passed += await browserTests("crates/nodrift");
 
 for (const part of ["scripts/test-package.mjs", "scripts/test-playground.mjs"]) {
-  if (existsSync(join(root, part))) run("node", [part]);
+  if (existsSync(join(root, part))) passed += countPassed(await runTee("node", [part]));
 }
 
-console.log(`\nnpm test: all passed in ${((Date.now() - started) / 60000).toFixed(1)} min`);
+console.log(`\nnpm test: every step passed in ${((Date.now() - started) / 60000).toFixed(1)} min`);
+// The one closing line for the whole run (every failure above exits before this).
+console.log(`nodrift: ${passed} passed, 0 failed`);
 
 /** `wasm-pack test` in headless Chromium; fails unless tests really ran there. */
-function browserTests(crate) {
-  const out = runCapture("wasm-pack", [
+async function browserTests(crate) {
+  const out = await runTee("wasm-pack", [
     "test", "--headless", "--chrome", "--chromedriver", chromedriver, "--mode", "no-install", crate,
   ], { env: { ...process.env, WASM_BINDGEN_USE_BROWSER: "1", CHROMEDRIVER: chromedriver } });
   // Without run_in_browser the runner would pick Node, skip everything and still exit 0.
@@ -34,4 +36,5 @@ function browserTests(crate) {
   const ran = counts.reduce((a, b) => a + b, 0);
   if (ran === 0) fail(`no test ran in the browser for ${crate}`);
   console.log(`browser: ${ran} tests passed in headless Chromium for ${crate}`);
+  return ran;
 }

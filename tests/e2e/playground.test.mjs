@@ -58,8 +58,10 @@ test("clicking a tab button switches the view", async ({ page, url }) => {
 test("hash parameters are applied: gimbal order and angles at lock", async ({ page, url }) => {
   const h = await open(page, `${url}#gimbal?order=XZX-ext&angles=10,0,20`);
   assert(h.state.locked === 1, `expected lock for XZX-ext with b = 0: ${JSON.stringify(h.state)}`);
-  const h2 = await open(page, `${url}#gimbal?order=ZYX&angles=10,40,20`);
-  assert(h2.state.locked === 0 && h2.state.b === 40, `state ${JSON.stringify(h2.state)}`);
+  // Same page, new hash: a same-document navigation, so the old hook is still there at first;
+  // wait for the app to apply the new hash instead of reading the hook at once.
+  await page.goto(`${url}#gimbal?order=ZYX&angles=10,40,20`);
+  await waitHook(page, (x) => x.state.locked === 0 && x.state.b === 40, { what: "the new hash applied" });
 });
 
 test("gimbal: clicking 'lock' aligns the rings, is reported, and changes the picture", async ({ page, url }) => {
