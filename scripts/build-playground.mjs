@@ -29,11 +29,21 @@ export function buildPlayground({ opt = true } = {}) {
   const built = join(targetDir, "wasm32-unknown-unknown", "wasm-release", "nodrift_playground.wasm");
   if (!existsSync(built)) fail(`cargo did not produce ${built}`);
 
+  // Up to date: cargo did not relink, and web/pkg holds what the same options made from it.
+  const sizeFile = join(pkgDir, "size.json");
+  const wasm = join(pkgDir, wasmName);
+  if (existsSync(sizeFile) && existsSync(wasm)) {
+    const last = JSON.parse(readFileSync(sizeFile, "utf8"));
+    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === opt && last.raw === statSync(wasm).size) {
+      console.log("\nplayground wasm: up to date (web/pkg/size.json)");
+      return last;
+    }
+  }
+
   mkdirSync(pkgDir, { recursive: true });
   run("wasm-bindgen", [
     "--target", "web", "--no-typescript", "--out-dir", pkgDir, "--out-name", "nodrift_playground", built,
   ]);
-  const wasm = join(pkgDir, wasmName);
   const afterBindgen = statSync(wasm).size;
   if (opt) {
     const wasmOpt = join(root, "node_modules", ".bin", process.platform === "win32" ? "wasm-opt.cmd" : "wasm-opt");
@@ -51,12 +61,13 @@ export function buildPlayground({ opt = true } = {}) {
   const bytes = readFileSync(wasm);
   const sizes = {
     cargo: statSync(built).size,
+    cargoMtimeMs: statSync(built).mtimeMs,
     wasmBindgen: afterBindgen,
     raw: bytes.length,
     gzip: gzipSync(bytes, { level: 9 }).length,
     wasmOpt: opt,
   };
-  writeFileSync(join(pkgDir, "size.json"), `${JSON.stringify(sizes, null, 2)}\n`);
+  writeFileSync(sizeFile, `${JSON.stringify(sizes, null, 2)}\n`);
   const mb = (n) => `${(n / 1e6).toFixed(2)} MB`;
   console.log(
     `\nplayground wasm: ${mb(sizes.raw)} raw, ${mb(sizes.gzip)} gzip` +
