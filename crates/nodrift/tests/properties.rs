@@ -167,4 +167,27 @@ proptest! {
         prop_assert!(quat_angle(q, q2) <= 2e-6);
         prop_assert!(q2.w >= 0.0);
     }
+    #[test]
+    fn look_rotation_points_z_at_forward_and_y_toward_up(forward in direction(), up in direction()) {
+        prop_assume!(forward.normalize().cross(up.normalize()).length() > 1e-2);
+        let q = interp::look_rotation(forward, up).unwrap();
+        let z = quat::rotate_vec3(q, Vec3::Z).unwrap();
+        let y = quat::rotate_vec3(q, Vec3::Y).unwrap();
+        prop_assert!((z - forward.normalize()).length() <= 2e-6);
+        // +Y lands in the plane of forward and up, on up's side.
+        prop_assert!(y.dot(forward.cross(up).normalize()).abs() <= 2e-6);
+        prop_assert!(y.dot(up) > 0.0);
+    }
+
+    #[test]
+    fn table_1_inverse_norm_and_addition(q in quaternion(), r in quaternion()) {
+        prop_assume!(quat::norm(q).is_finite() && quat::norm(q) > 1e-30);
+        let inv = quat::inverse(q).unwrap();
+        let one = quat::mul(inv, q);
+        let scale = 1e-6 * (1.0 + quat::norm(q) * quat::norm(inv));
+        prop_assert!((one - Quat::IDENTITY).length() <= scale, "q^-1 q = {:?}", one);
+        prop_assert_eq!(quat::norm(q), q.length_squared());
+        prop_assert_eq!(quat::add(q, r).to_array(), [q.x + r.x, q.y + r.y, q.z + r.z, q.w + r.w]);
+        prop_assert_eq!(quat::conjugate(q).to_array(), [-q.x, -q.y, -q.z, q.w]);
+    }
 }
