@@ -225,6 +225,7 @@ pub(crate) fn set_rotation_quantized_unchecked(m: &mut Mat4, rotation: Quat, gri
 ///
 /// - [`Error::NonFinite`] if the 3x3 holds NaN or an infinity.
 /// - [`Error::SingularMatrix`] if the columns are zero or linearly dependent.
+/// - [`Error::OutOfRange`] if a column is longer than `f32::MAX` (its length cannot be kept).
 ///
 /// `m` is unchanged on error.
 ///
@@ -269,9 +270,17 @@ pub fn orthonormalize_gram_schmidt(m: &mut Mat4) -> Result<()> {
         let v = scale(u[i], len[i]);
         Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
     };
-    m.x_axis = col(0).extend(m.x_axis.w);
-    m.y_axis = col(1).extend(m.y_axis.w);
-    m.z_axis = col(2).extend(m.z_axis.w);
+    let cols = [col(0), col(1), col(2)];
+    // A column whose length exceeds f32::MAX cannot be written back with that length.
+    if !cols.iter().all(|c| c.is_finite()) {
+        return Err(Error::OutOfRange {
+            arg: "m",
+            expected: "columns no longer than f32::MAX",
+        });
+    }
+    m.x_axis = cols[0].extend(m.x_axis.w);
+    m.y_axis = cols[1].extend(m.y_axis.w);
+    m.z_axis = cols[2].extend(m.z_axis.w);
     Ok(())
 }
 
