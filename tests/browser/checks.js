@@ -34,3 +34,16 @@ export async function runChecks(nd) {
     error: error.startsWith("Error: Quat.fromEuler: unknown Euler order \"XYQ\""),
   };
 }
+
+/** Runs the checks and reports to the page and to the test: `window.__result` or `window.__error`. */
+export async function runAndReport(nd) {
+  const out = document.getElementById("out");
+  try {
+    const result = await runChecks(nd);
+    out.textContent = JSON.stringify(result, null, 2);
+    window.__result = result;
+  } catch (e) {
+    window.__error = `${e?.constructor?.name}: ${e?.message}`;
+    out.textContent = window.__error;
+  }
+}

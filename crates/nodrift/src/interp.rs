@@ -65,7 +65,7 @@ pub fn nlerp(a: Quat, b: Quat, t: f32) -> Result<Quat> {
 
 /// Great-circle interpolation of two unit quaternions, without choosing a hemisphere.
 fn slerp_f64(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let (diff, sum) = (dq_len(a - b), dq_len(a + b));
+    let (diff, sum) = ((a - b).length(), (a + b).length());
     if diff == 0.0 {
         return a;
     }
@@ -146,7 +146,7 @@ pub fn log(q: Quat) -> Result<Quat> {
         return Err(Error::NonFinite { arg: "q" });
     }
     let d = q.as_dquat();
-    let len = dq_len(d);
+    let len = d.length();
     if len == 0.0 {
         return Err(Error::ZeroLength { arg: "q" });
     }
@@ -213,7 +213,7 @@ pub fn swing_twist(q: Quat, axis: Vec3) -> Result<(Quat, Quat)> {
     let v = DVec3::new(d.x, d.y, d.z);
     let p = n * v.dot(n);
     let raw = DQuat::from_xyzw(p.x, p.y, p.z, d.w);
-    let len = dq_len(raw);
+    let len = raw.length();
     let twist = if len == 0.0 {
         DQuat::IDENTITY
     } else {
@@ -300,13 +300,8 @@ fn hemisphere(q: DQuat, reference: DQuat) -> DQuat {
     if q.dot(reference) < 0.0 { -q } else { q }
 }
 
-#[inline]
-fn dq_len(q: DQuat) -> f64 {
-    q.length()
-}
-
 fn normalized(q: DQuat, arg: &'static str) -> Result<Quat> {
-    let len = dq_len(q);
+    let len = q.length();
     if len == 0.0 || !len.is_finite() {
         return Err(Error::ZeroLength { arg });
     }

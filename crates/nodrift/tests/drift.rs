@@ -8,10 +8,13 @@
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
+mod reference;
+
 use nodrift::Error;
 use nodrift::drift::{FRAMES_PER_SECOND, Params, RATES, RotationSource, Simulator, Strategy};
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use nodrift::matrix;
+use reference::SPECIAL_F32;
 
 /// Frames for the long runs: enough to matter, short enough for a debug build and a browser.
 const LONG: u64 = if cfg!(target_family = "wasm") {
@@ -494,19 +497,8 @@ fn orthogonality_error_measures_the_worst_pair() {
 #[cfg_attr(not(target_family = "wasm"), test)]
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn strategies_never_panic() {
-    let special = [
-        0.0,
-        -0.0,
-        1.0,
-        -1.0,
-        1e-40,
-        1e30,
-        f32::MAX,
-        f32::INFINITY,
-        f32::NAN,
-    ];
-    for &a in &special {
-        for &b in &special {
+    for &a in &SPECIAL_F32 {
+        for &b in &SPECIAL_F32 {
             let m0 = Mat4::from_cols(
                 Vec4::new(a, b, 0.0, 0.0),
                 Vec4::new(b, a, 1.0, 0.0),

@@ -5,27 +5,17 @@
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
+mod reference;
+
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use nodrift::{Error, interp, quat};
-
-const SPECIAL: [f32; 10] = [
-    0.0,
-    -0.0,
-    1.0,
-    -1.0,
-    1e-40,
-    1e30,
-    -1e38,
-    f32::MAX,
-    f32::INFINITY,
-    f32::NAN,
-];
+use reference::SPECIAL_F32;
 
 fn special_quats() -> Vec<Quat> {
     let mut out = Vec::new();
-    for &a in &SPECIAL {
-        for &b in &SPECIAL {
+    for &a in &SPECIAL_F32 {
+        for &b in &SPECIAL_F32 {
             out.push(Quat::from_xyzw(a, b, 0.5 * a, 1.0));
             out.push(Quat::from_xyzw(a, 0.0, 0.0, b));
         }
@@ -72,8 +62,8 @@ fn no_function_panics_or_returns_non_finite_values_on_special_inputs() {
             let _ = euler::is_gimbal_locked(order, q);
         }
     }
-    for &a in &SPECIAL {
-        for &b in &SPECIAL {
+    for &a in &SPECIAL_F32 {
+        for &b in &SPECIAL_F32 {
             let d = Vec3::new(a, b, 1.0);
             assert!(finite_or_err(&quat::from_axis_angle(d, b), fq));
             assert!(finite_or_err(

@@ -8,9 +8,12 @@
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
+mod reference;
+
 use nodrift::Error;
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use nodrift::trs::{SHEAR_TOLERANCE, Trs, decompose_polar};
+use reference::SPECIAL_F32;
 
 /// The angle between two rotations in f64, `q` and `-q` being the same rotation.
 fn angle(a: Quat, b: Quat) -> f64 {
@@ -458,21 +461,8 @@ fn lerp_interpolates_each_part() {
 #[cfg_attr(not(target_family = "wasm"), test)]
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn nothing_panics_on_hostile_floats() {
-    let special = [
-        0.0,
-        -0.0,
-        1.0,
-        -1.0,
-        1e-40,
-        1e-20,
-        1e30,
-        f32::MAX,
-        -f32::MAX,
-        f32::INFINITY,
-        f32::NAN,
-    ];
-    for &a in &special {
-        for &b in &special {
+    for &a in &SPECIAL_F32 {
+        for &b in &SPECIAL_F32 {
             let m = Mat4::from_cols(
                 Vec4::new(a, b, 0.0, 0.0),
                 Vec4::new(0.0, a, b, 0.0),

@@ -10,6 +10,23 @@ use nodrift::glam::{Mat3, Quat};
 
 pub type M3 = [[f64; 3]; 3]; // m[row][col]
 
+/// The f32 values that break naive code: signed zeros, denormals, huge values, the largest
+/// finite ones, infinity and NaN. The no-panic tests feed every function pairs of them.
+pub const SPECIAL_F32: [f32; 12] = [
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    1e-40,
+    1e-20,
+    1e30,
+    -1e38,
+    f32::MAX,
+    -f32::MAX,
+    f32::INFINITY,
+    f32::NAN,
+];
+
 pub fn mat_mul(a: &M3, b: &M3) -> M3 {
     let mut out = [[0.0; 3]; 3];
     for (i, row) in out.iter_mut().enumerate() {
