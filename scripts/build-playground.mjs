@@ -1,31 +1,61 @@
 // Builds the playground for the web into web/pkg/:
-//   cargo build (wasm32, profile wasm-release) -> wasm-bindgen --target web -> wasm-opt -Oz
-// and prints the sizes (raw and gzip). Honours CARGO_TARGET_DIR (default: target/).
+//   cargo build (wasm32, profile wasm-release, the pinned nightly) -> wasm-bindgen --target web
+//   -> wasm-opt -Oz, and prints the sizes (raw and gzip) against the budget.
+// Cargo output goes to <target>/playground-web (its flags differ from every other build).
 //
 //   node scripts/build-playground.mjs            release build (what `npm start` serves)
+//   node scripts/build-playground.mjs --check    and fail when it is over the size budget
+//   node scripts/build-playground.mjs --stable   build with stable Rust instead (bigger)
 //   node scripts/build-playground.mjs --no-opt   skip wasm-opt (faster, bigger)
 import { existsSync, mkdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
 import { isAbsolute, join } from "node:path";
 import { pathToFileURL } from "node:url";
 import { gzipSync } from "node:zlib";
-import { fail, root, run } from "./lib.mjs";
+import { fail, playgroundToolchain, root, run } from "./lib.mjs";
 
 export const pkgDir = join(root, "web", "pkg");
 export const wasmName = "nodrift_playground_bg.wasm";
 
-/** Builds the playground; returns { raw, gzip } sizes in bytes of the final .wasm. */
-export function buildPlayground({ opt = true } = {}) {
-  const targetDir = process.env.CARGO_TARGET_DIR
+/** The playground's size budget (issue 5), in bytes of the final .wasm (gzip: zlib level 9). */
+export const budget = { raw: 4_000_000, gzip: 1_500_000 };
+/**
+ * What `--check` (and so `npm test`) enforces for gzip until the budget is met: the size
+ * measured when this was set (1.532 MB) plus 0.5%, so that growth fails instead of creeping.
+ * Lower it as the wasm shrinks; never raise it without saying why.
+ */
+export const ceiling = { gzip: 1_539_000 };
+
+/**
+ * Builds the playground; returns { raw, gzip } sizes in bytes of the final .wasm.
+ * `stable`: build with the default toolchain, without the nightly size options.
+ */
+export function buildPlayground({ opt = true, stable = false, check = false } = {}) {
+  const cargoTarget = process.env.CARGO_TARGET_DIR
     ? (isAbsolute(process.env.CARGO_TARGET_DIR) ? process.env.CARGO_TARGET_DIR : join(root, process.env.CARGO_TARGET_DIR))
     : join(root, "target");
+  const targetDir = join(cargoTarget, stable ? "playground-web-stable" : "playground-web");
   // WebAssembly SIMD (every current browser has it): egui's glyph rasterizer (vello_cpu, via
   // fearless_simd) otherwise compiles a scalar fallback of every 16-lane operation, which
   // alone was 2.8 MB of the 6.8 MB of code.
-  const rustflags = `${process.env.RUSTFLAGS ?? ""} -C target-feature=+simd128`.trim();
+  const flags = ["-C target-feature=+simd128"];
+  const nightly = [];
+  if (!stable) {
+    // A panic aborts (a trap, which the page reports) instead of formatting its message,
+    // panics carry no file/line strings, and a derived `Debug` prints only the type or variant
+    // name. (Not `-Z fmt-debug=none`: naga's GLSL writer builds identifiers from `{:?}` of an
+    // enum, so the shaders stopped linking.)
+    flags.push("-Zunstable-options", "-C panic=immediate-abort", "-Z location-detail=none", "-Z fmt-debug=shallow");
+    // Inlining left to LLVM, whose size heuristics know better than MIR's at opt-level "z".
+    flags.push("-Z inline-mir=no");
+    // std rebuilt for size (smaller sort, hash and formatting code paths).
+    nightly.push(`+${playgroundToolchain}`);
+  }
+  const rustflags = [process.env.RUSTFLAGS ?? "", ...flags].join(" ").trim();
   run("cargo", [
-    "build", "--lib", "-p", "nodrift-playground",
+    ...nightly, "build", "--lib", "-p", "nodrift-playground",
     "--target", "wasm32-unknown-unknown", "--profile", "wasm-release",
-  ], { env: { ...process.env, RUSTFLAGS: rustflags } });
+    ...(stable ? [] : ["-Z", "build-std=std,panic_abort", "-Z", "build-std-features=optimize_for_size"]),
+  ], { env: { ...process.env, RUSTFLAGS: rustflags, CARGO_TARGET_DIR: targetDir } });
   const built = join(targetDir, "wasm32-unknown-unknown", "wasm-release", "nodrift_playground.wasm");
   if (!existsSync(built)) fail(`cargo did not produce ${built}`);
 
@@ -34,9 +64,10 @@ export function buildPlayground({ opt = true } = {}) {
   const wasm = join(pkgDir, wasmName);
   if (existsSync(sizeFile) && existsSync(wasm)) {
     const last = JSON.parse(readFileSync(sizeFile, "utf8"));
-    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === opt && last.raw === statSync(wasm).size) {
+    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === opt && last.raw === statSync(wasm).size &&
+      last.toolchain === (stable ? "stable" : playgroundToolchain)) {
       console.log("\nplayground wasm: up to date (web/pkg/size.json)");
-      return last;
+      return report(last, check);
     }
   }
 
@@ -50,7 +81,9 @@ export function buildPlayground({ opt = true } = {}) {
     if (!existsSync(wasmOpt)) fail("node_modules/.bin/wasm-opt is missing: run `npm install` (binaryen)");
     const tmp = `${wasm}.opt`;
     run(wasmOpt, [
-      "-Oz", "--strip-debug", "--strip-producers",
+      // --low-memory-unused: Rust's stack sits below the data and grows down, so the first
+      // 1 KiB is never addressed; constant addresses then fold into load/store offsets.
+      "-Oz", "--converge", "--low-memory-unused", "--strip-debug", "--strip-producers",
       "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext",
       "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue", "--enable-simd",
       wasm, "-o", tmp,
@@ -66,16 +99,33 @@ export function buildPlayground({ opt = true } = {}) {
     raw: bytes.length,
     gzip: gzipSync(bytes, { level: 9 }).length,
     wasmOpt: opt,
+    toolchain: stable ? "stable" : playgroundToolchain,
   };
   writeFileSync(sizeFile, `${JSON.stringify(sizes, null, 2)}\n`);
-  const mb = (n) => `${(n / 1e6).toFixed(2)} MB`;
+  return report(sizes, check);
+}
+
+/** Prints the sizes against the budget; with `check`, fails when over it. */
+function report(sizes, check) {
+  const mb = (n) => `${(n / 1e6).toFixed(3)} MB`;
   console.log(
     `\nplayground wasm: ${mb(sizes.raw)} raw, ${mb(sizes.gzip)} gzip` +
-      ` (cargo ${mb(sizes.cargo)}, after wasm-bindgen ${mb(sizes.wasmBindgen)}${opt ? ", after wasm-opt -Oz" : ", no wasm-opt"})`,
+      ` (budget ${mb(budget.raw)} / ${mb(budget.gzip)}; cargo ${mb(sizes.cargo)},` +
+      ` after wasm-bindgen ${mb(sizes.wasmBindgen)}, ${sizes.wasmOpt ? "after wasm-opt -Oz" : "no wasm-opt"}, ${sizes.toolchain})`,
   );
+  if (sizes.gzip > budget.gzip) {
+    console.log(`playground wasm: gzip is over the ${mb(budget.gzip)} budget by ${((sizes.gzip - budget.gzip) / 1e3).toFixed(1)} kB`);
+  }
+  if (check && (sizes.raw > budget.raw || sizes.gzip > ceiling.gzip)) {
+    fail(
+      `the playground's .wasm is ${mb(sizes.raw)} raw, ${mb(sizes.gzip)} gzip: over ` +
+        `${sizes.raw > budget.raw ? `the ${mb(budget.raw)} raw budget` : `the ${mb(ceiling.gzip)} gzip ceiling`}`,
+    );
+  }
   return sizes;
 }
 
 if (import.meta.url === pathToFileURL(process.argv[1]).href) {
-  buildPlayground({ opt: !process.argv.includes("--no-opt") });
+  const args = process.argv.slice(2);
+  buildPlayground({ opt: !args.includes("--no-opt"), stable: args.includes("--stable"), check: args.includes("--check") });
 }

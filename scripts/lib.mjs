@@ -59,6 +59,14 @@ export function pinnedWasmBindgen() {
   return m[1];
 }
 
+/**
+ * The toolchain the playground's web build uses: a pinned nightly, for three size options
+ * stable Rust lacks (std rebuilt with `optimize_for_size`, panics that abort without
+ * formatting a message, no `Debug` formatting code). Together they take 0.5 MB off the .wasm,
+ * which is what brings it inside its size budget. Everything else builds on stable.
+ */
+export const playgroundToolchain = "nightly-2026-05-20";
+
 export const chromium = process.env.CHROME_BIN ?? "/usr/bin/chromium";
 export const chromedriver = process.env.CHROMEDRIVER ?? "/usr/bin/chromedriver";
 

@@ -5,7 +5,7 @@
 //   node scripts/setup.mjs --no-browser   skip Chromium (enough for `npm start`)
 import { existsSync, statSync } from "node:fs";
 import { join } from "node:path";
-import { chromedriver, chromium, fail, pinnedWasmBindgen, probe, root, run } from "./lib.mjs";
+import { chromedriver, chromium, fail, pinnedWasmBindgen, playgroundToolchain, probe, root, run } from "./lib.mjs";
 
 const wantBrowser = !process.argv.includes("--no-browser");
 const wantPack = !process.argv.includes("--no-wasm-pack");
@@ -21,6 +21,14 @@ const targets = probe("rustup", ["target", "list", "--installed"]);
 if (targets === null) fail("rustup not found: install Rust with rustup (https://rustup.rs)");
 if (!targets.split("\n").includes("wasm32-unknown-unknown")) {
   install("the wasm32-unknown-unknown target", "rustup", ["target", "add", "wasm32-unknown-unknown"]);
+}
+
+// 1b. The pinned nightly (with the standard library's source) for the playground's web build.
+const nightlyParts = probe("rustup", ["component", "list", "--installed", "--toolchain", playgroundToolchain]);
+if (nightlyParts === null || !nightlyParts.split("\n").some((c) => c.startsWith("rust-src"))) {
+  install(`Rust ${playgroundToolchain} with rust-src (the playground's web build)`, "rustup", [
+    "toolchain", "install", playgroundToolchain, "--profile", "minimal", "--component", "rust-src",
+  ]);
 }
 
 // 2. wasm-bindgen-cli at exactly the version of the crate (their formats must match).

@@ -14,7 +14,7 @@ import { serve } from "./serve.mjs";
 
 const args = process.argv.slice(2);
 const filter = args.find((a) => !a.startsWith("--"));
-if (!args.includes("--no-build")) buildPlayground();
+if (!args.includes("--no-build")) buildPlayground({ check: true });
 if (!existsSync(join(pkgDir, wasmName))) fail("web/pkg has no build: run without --no-build");
 
 const { chromium } = await import("playwright-core");

@@ -17,6 +17,8 @@ run("cargo", ["clippy", "--workspace", "--all-targets", ...wasm, "--", "-D", "wa
 // The core: unit, property, accuracy and doc tests natively, then the same bodies in Chromium.
 let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
 passed += await browserTests("crates/nodrift");
+// The playground's unit tests (routes, gimbal rings, font coverage), natively.
+passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib"]));
 
 for (const part of ["scripts/test-package.mjs", "scripts/test-playground.mjs"]) {
   if (existsSync(join(root, part))) passed += countPassed(await runTee("node", [part]));

@@ -366,10 +366,10 @@ impl GimbalView {
             egui::RichText::new("(its Euler readout: near lock a and c jump as you drag; the quaternion moves smoothly)").small().weak(),
         );
         ui.horizontal(|ui| {
-            if ui.button("sliders → quaternion").clicked() {
+            if ui.button("sliders to quaternion").clicked() {
                 self.ball = self.q();
             }
-            let r = ui.button("quaternion → sliders");
+            let r = ui.button("quaternion to sliders");
             if r.clicked()
                 && let Ok(e) = euler::to_euler(self.order, self.ball)
             {
