@@ -4,7 +4,7 @@
 // Cargo output goes to <target>/playground-web (its flags differ from every other build).
 //
 //   node scripts/build-playground.mjs            release build (what `npm start` serves)
-//   node scripts/build-playground.mjs --check    and fail when it is over the size budget
+//   node scripts/build-playground.mjs --check    and fail over the raw budget or the gzip ceiling
 //   node scripts/build-playground.mjs --stable   build with stable Rust instead (bigger)
 //   node scripts/build-playground.mjs --no-opt   skip wasm-opt (faster, bigger)
 import { existsSync, mkdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
@@ -47,13 +47,13 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     flags.push("-Zunstable-options", "-C panic=immediate-abort", "-Z location-detail=none", "-Z fmt-debug=shallow");
     // Inlining left to LLVM, whose size heuristics know better than MIR's at opt-level "z".
     flags.push("-Z inline-mir=no");
-    // std rebuilt for size (smaller sort, hash and formatting code paths).
     nightly.push(`+${playgroundToolchain}`);
   }
   const rustflags = [process.env.RUSTFLAGS ?? "", ...flags].join(" ").trim();
   run("cargo", [
     ...nightly, "build", "--lib", "-p", "nodrift-playground",
     "--target", "wasm32-unknown-unknown", "--profile", "wasm-release",
+    // std rebuilt for size (its smaller sort, hash and formatting code paths).
     ...(stable ? [] : ["-Z", "build-std=std,panic_abort", "-Z", "build-std-features=optimize_for_size"]),
   ], { env: { ...process.env, RUSTFLAGS: rustflags, CARGO_TARGET_DIR: targetDir } });
   const built = join(targetDir, "wasm32-unknown-unknown", "wasm-release", "nodrift_playground.wasm");
