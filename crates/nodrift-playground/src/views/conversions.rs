@@ -10,7 +10,7 @@ use crate::app::Frame;
 use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params};
 use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::{deg, order_picker, rad, rot4, sci};
+use crate::views::{deg, header_row, order_picker, rad, rot4, sci};
 
 /// Which representation the user types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -578,10 +578,7 @@ impl ConversionsView {
                     .striped(true)
                     .spacing([14.0, 2.0])
                     .show(ui, |ui| {
-                        for h in ["order", "a", "b", "c", "round trip", "lock"] {
-                            ui.label(egui::RichText::new(h).strong().small());
-                        }
-                        ui.end_row();
+                        header_row(ui, &["order", "a", "b", "c", "round trip", "lock"]);
                         for order in EulerOrder::ALL {
                             ui.monospace(order.to_string());
                             if let Ok(e) = euler::to_euler(order, q) {

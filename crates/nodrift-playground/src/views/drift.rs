@@ -10,7 +10,7 @@ use crate::app::Frame;
 use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params as HashParams};
 use crate::view3d::{Orbit, caption, viewport};
-use crate::views::sci;
+use crate::views::{header_row, sci};
 
 /// The seed's own table: rate, frame, time at 60 Hz as printed.
 pub const SEED_TABLE: [(f64, u64, &str); 10] = [
@@ -438,33 +438,30 @@ impl DriftView {
 
                 ui.label("rotation source");
                 ui.vertical(|ui| {
-                    changed |= ui
-                        .radio_value(
-                            &mut self.params.source,
+                    let sources = [
+                        (
                             RotationSource::FreshFromAngle,
                             "fresh f32 quaternion from the angle",
-                        )
-                        .on_hover_text(
-                            "As an engine makes it: Quat::from_axis_angle in f32 each frame",
-                        )
-                        .changed();
-                    changed |= ui
-                        .radio_value(
-                            &mut self.params.source,
+                            Some("As an engine makes it: Quat::from_axis_angle in f32 each frame"),
+                        ),
+                        (
                             RotationSource::FreshFromAngleF64,
                             "fresh quaternion made in f64",
-                        )
-                        .on_hover_text(
-                            "Computed in f64 and rounded once: unbiased errors, slower drift",
-                        )
-                        .changed();
-                    changed |= ui
-                        .radio_value(
-                            &mut self.params.source,
+                            Some("Computed in f64 and rounded once: unbiased errors, slower drift"),
+                        ),
+                        (
                             RotationSource::IncrementalProduct,
                             "incremental product q·Δq",
-                        )
-                        .changed();
+                            None,
+                        ),
+                    ];
+                    for (source, label, hover) in sources {
+                        let mut r = ui.radio_value(&mut self.params.source, source, label);
+                        if let Some(hover) = hover {
+                            r = r.on_hover_text(hover);
+                        }
+                        changed |= r.changed();
+                    }
                 });
                 ui.end_row();
 
@@ -729,18 +726,18 @@ impl DriftView {
             .striped(true)
             .spacing([14.0, 3.0])
             .show(ui, |ui| {
-                for h in [
-                    "rate",
-                    "seed frame",
-                    "seed time",
-                    "naive frame",
-                    "naive at 60 Hz",
-                    "Gram-Schmidt frame",
-                    "Trs / set_rotation_and_scale / quantized",
-                ] {
-                    ui.label(egui::RichText::new(h).strong().small());
-                }
-                ui.end_row();
+                header_row(
+                    ui,
+                    &[
+                        "rate",
+                        "seed frame",
+                        "seed time",
+                        "naive frame",
+                        "naive at 60 Hz",
+                        "Gram-Schmidt frame",
+                        "Trs / set_rotation_and_scale / quantized",
+                    ],
+                );
                 for (i, (rate, seed_frame, seed_time)) in SEED_TABLE.iter().enumerate() {
                     ui.monospace(format!("{rate:.5}"));
                     ui.monospace(seed_frame.to_string());
@@ -783,16 +780,16 @@ impl DriftView {
             .striped(true)
             .spacing([14.0, 3.0])
             .show(ui, |ui| {
-                for h in [
-                    "strategy",
-                    "verdict",
-                    "max scale error",
-                    "max matrix column error",
-                    "max orthogonality error",
-                ] {
-                    ui.label(egui::RichText::new(h).strong().small());
-                }
-                ui.end_row();
+                header_row(
+                    ui,
+                    &[
+                        "strategy",
+                        "verdict",
+                        "max scale error",
+                        "max matrix column error",
+                        "max orthogonality error",
+                    ],
+                );
                 for r in sim.strategy_results() {
                     ui.colored_label(strategy_color(r.strategy), strategy_title(r.strategy));
                     ui.label(egui::RichText::new(seed_verdict(r.strategy)).small());

@@ -16,7 +16,7 @@ use crate::mesh::Mesh;
 use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params};
 use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::{order_picker, rad, rgba, rot4, rotate};
+use crate::views::{header_row, order_picker, rad, rgba, rot4, rotate};
 
 /// How the keys are interpolated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -410,16 +410,16 @@ impl InterpView {
             .striped(true)
             .spacing([16.0, 3.0])
             .show(ui, |ui| {
-                for h in [
-                    "method",
-                    "path (rad)",
-                    "geodesic through the keys (rad)",
-                    "excess",
-                    "speed min to max",
-                ] {
-                    ui.label(egui::RichText::new(h).strong().small());
-                }
-                ui.end_row();
+                header_row(
+                    ui,
+                    &[
+                        "method",
+                        "path (rad)",
+                        "geodesic through the keys (rad)",
+                        "excess",
+                        "speed min to max",
+                    ],
+                );
                 for (mi, m) in Method::ALL.into_iter().enumerate() {
                     ui.colored_label(m.color(), m.name());
                     ui.monospace(format!("{:.4}", a.lengths[mi]));

@@ -85,3 +85,11 @@ pub fn rgba(c: egui::Color32) -> [f32; 4] {
     let lin = |v: u8| (f32::from(v) / 255.0).powf(2.2);
     [lin(r), lin(g), lin(b), f32::from(a) / 255.0]
 }
+
+/// The header row of a results table (an `egui::Grid`): small bold labels, then the row end.
+pub fn header_row(ui: &mut egui::Ui, headers: &[&str]) {
+    for h in headers {
+        ui.label(egui::RichText::new(*h).strong().small());
+    }
+    ui.end_row();
+}
