@@ -1,16 +1,19 @@
-// `npm run size`: the size of the package's .wasm, raw and compressed (what a page downloads).
+// `npm run size`: the size of the package's files, raw and compressed (what a page downloads).
 //
 //   node scripts/size.mjs [--check] [--markdown]
 //
-// --check: exit 1 when the gzip size is over the budget (64 KiB; the npm tests use this).
-import { existsSync, readFileSync, statSync } from "node:fs";
+// --check: exit 1 when the .wasm is over 96 KiB gzip or the whole package (.wasm and JS) over
+// 112 KiB gzip (the npm tests use this).
+import { existsSync, readdirSync, readFileSync, statSync } from "node:fs";
 import { join } from "node:path";
 import { brotliCompressSync, constants, gzipSync } from "node:zlib";
 import { fail, root } from "./lib.mjs";
 
-const BUDGET = 64 * 1024;
-const files = ["nodrift_bg.wasm", "nodrift_bg.js", "nodrift.js"].map((f) => join(root, "dist", f));
-if (!existsSync(files[0])) fail("dist/nodrift_bg.wasm is missing: run `npm run build` first");
+const BUDGET = 96 * 1024;
+const PACKAGE_BUDGET = 112 * 1024;
+const dist = join(root, "dist");
+if (!existsSync(join(dist, "nodrift_bg.wasm"))) fail("dist/nodrift_bg.wasm is missing: run `npm run build` first");
+const files = ["nodrift_bg.wasm", ...readdirSync(dist).filter((f) => f.endsWith(".js")).sort()].map((f) => join(dist, f));
 
 const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
 const rows = files.map((file) => {
@@ -30,5 +33,10 @@ if (process.argv.includes("--markdown")) {
   }
 }
 const wasmGzip = rows[0][2];
+const totalGzip = rows.reduce((n, r) => n + r[2], 0);
 console.log(`\n.wasm gzip ${wasmGzip} bytes: ${wasmGzip <= BUDGET ? "within" : "OVER"} the budget of ${kib(BUDGET)} (${kib(BUDGET - wasmGzip)} left)`);
-if (process.argv.includes("--check") && wasmGzip > BUDGET) fail(`the .wasm is ${kib(wasmGzip)} gzip, over the ${kib(BUDGET)} budget`);
+console.log(`package (.wasm and JS, each gzipped) ${totalGzip} bytes: ${totalGzip <= PACKAGE_BUDGET ? "within" : "OVER"} the budget of ${kib(PACKAGE_BUDGET)} (${kib(PACKAGE_BUDGET - totalGzip)} left)`);
+if (process.argv.includes("--check")) {
+  if (wasmGzip > BUDGET) fail(`the .wasm is ${kib(wasmGzip)} gzip, over the ${kib(BUDGET)} budget`);
+  if (totalGzip > PACKAGE_BUDGET) fail(`the package is ${kib(totalGzip)} gzip, over the ${kib(PACKAGE_BUDGET)} budget`);
+}

@@ -1,15 +1,14 @@
 // The tests of the npm package `nodrift` (run by `npm test`, or alone: `node scripts/test-package.mjs`):
 //
 //   1. build the package (skipped when dist/ is up to date), and check the .wasm size budget
-//   2. wasm-pack test of crates/nodrift-wasm in headless Chromium (asserts tests ran)
-//   3. node --test tests/js/*.test.mjs against the built package
-//   4. tsc --noEmit of the typed example tests/types/example.ts
-//   5. npm pack, and the packed package installed into tests/vite-app: `vite build`
-//   6. the plain page (tests/browser) and the Vite build, loaded in headless Chromium
+//   2. node --test tests/js/*.test.mjs against the built package (the fuzz test among them)
+//   3. tsc --strict --noEmit of the typed example tests/types/example.ts (uses every export)
+//   4. npm pack, and the packed package installed into tests/vite-app: `vite build`
+//   5. the plain page (tests/browser) and the Vite build, loaded in headless Chromium
 import { existsSync, mkdirSync, readdirSync, rmSync } from "node:fs";
 import { join } from "node:path";
 import { serve } from "./serve.mjs";
-import { chromedriver, chromium, chromiumArgs, fail, root, run, runCapture } from "./lib.mjs";
+import { chromium, chromiumArgs, fail, root, run, runCapture } from "./lib.mjs";
 
 const started = Date.now();
 const step = (what) => console.log(`\n== test-package: ${what}`);
@@ -17,18 +16,8 @@ const step = (what) => console.log(`\n== test-package: ${what}`);
 step("build");
 run("node", ["scripts/build-package.mjs", "--if-stale"]);
 
-step("size budget of the .wasm");
+step("size budget of the .wasm and of the package");
 run("node", ["scripts/size.mjs", "--check"]);
-
-step("bindings in headless Chromium");
-{
-  const out = runCapture("wasm-pack", [
-    "test", "--headless", "--chrome", "--chromedriver", chromedriver, "--mode", "no-install", "crates/nodrift-wasm",
-  ], { env: { ...process.env, WASM_BINDGEN_USE_BROWSER: "1", CHROMEDRIVER: chromedriver } });
-  const ran = [...out.matchAll(/test result: ok\. (\d+) passed/g)].reduce((a, m) => a + Number(m[1]), 0);
-  if (ran === 0) fail("no wasm-bindgen test ran in the browser for crates/nodrift-wasm");
-  console.log(`test-package: ${ran} binding tests passed in headless Chromium`);
-}
 
 step("JS tests of the built package (node --test)");
 {
@@ -49,7 +38,7 @@ mkdirSync(packDir, { recursive: true });
 const packed = JSON.parse(runCapture("npm", ["pack", "--json", "--pack-destination", packDir]).replace(/^[^[]*/s, ""));
 const shipped = packed[0].files.map((f) => f.path).sort();
 console.log(`test-package: the package ships ${shipped.join(", ")}`);
-for (const f of ["package.json", "dist/nodrift.js", "dist/nodrift.d.ts", "dist/nodrift_bg.js", "dist/nodrift_bg.wasm"]) {
+for (const f of ["package.json", "dist/nodrift.js", "dist/nodrift.d.ts", "dist/nodrift_bg.js", "dist/nodrift_bg.wasm", "dist/wasm.js", "dist/quat.js"]) {
   if (!shipped.includes(f)) fail(`the packed package lacks ${f}`);
 }
 const stray = shipped.filter((f) => !/^(package\.json|README\.md|LICENSE.*|dist\/.*)$/.test(f));

@@ -1,170 +1,179 @@
-//! Batch functions: one call for many rotations and transforms, on `Float32Array`s.
+//! Batch kernels over a staging area kept in wasm memory.
 //!
-//! The layout is that of `nodrift::batch` (packed arrays of one kind each: quaternions
-//! `x y z w`, vectors `x y z`, column-major 4x4 matrices), which is also what three.js
-//! `InstancedMesh.instanceMatrix.array` and WebGL instance buffers hold. The output array
-//! comes first, as in gl-matrix; it must be a `Float32Array` and may be the same array as
-//! an input. On error `out` is left unchanged.
+//! JS copies at most [`CHUNK`] elements of each input into its slot of the staging area, runs
+//! the kernel on them, and copies the output slot into the user's array; then the next chunk.
+//! The staging area is allocated once (by [`batch_staging_ptr`], at `init`), so a batch call
+//! never allocates, never grows memory, and holds no borrow while JS code runs. Lengths are
+//! checked for the whole arrays first, by [`batch_count`], with the core's rules and errors.
 
-use nodrift::batch;
+use core::cell::RefCell;
+
+use nodrift::Error;
+use nodrift::batch::{self, Kernel};
 use wasm_bindgen::prelude::*;
 
-use crate::util::{finite, parse_order, with_out};
+use crate::io::{fail, put64};
+use crate::quat::order;
 
-/// Composes `n` transforms into column-major 4x4 matrices:
-/// `out[16i..16i+16] = T(translations[i]) * R(rotations[i]) * S(scales[i])`, the matrix of
-/// `Trs.toMat4` (and of gl-matrix `mat4.fromRotationTranslationScale`, three.js
-/// `Matrix4.compose`). `n = rotations.length / 4`; `translations` and `scales` hold `3n`
-/// floats and `out` `16n`. Rotations are used as given (unit expected); values are not
-/// checked (NaN in, NaN out).
-///
-/// @throws {Error} naming the array whose length does not fit.
-#[wasm_bindgen(js_name = composeTrs)]
-pub fn compose_trs(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    translations: &[f32],
-    rotations: &[f32],
-    scales: &[f32],
-) -> Result<(), JsError> {
-    with_out("composeTrs", out, |out| {
-        batch::compose_trs(translations, rotations, scales, out)
+/// Elements per chunk: small enough that the staging area stays in cache, large enough that
+/// the call overhead does not show.
+pub const CHUNK: usize = 1024;
+
+/// Floats per slot: a chunk of the widest element (a 4x4 matrix).
+const SLOT: usize = 16 * CHUNK;
+
+/// Slots: up to three inputs, then the output.
+const SLOTS: usize = 4;
+
+/// The kernels by the index JS passes (the order of the JS layer's table in `js/batch.js`).
+const KERNELS: [Kernel; 11] = [
+    Kernel::ComposeTrs,
+    Kernel::MulQuats,
+    Kernel::HamiltonQuats,
+    Kernel::MulMat4s,
+    Kernel::SlerpQuats,
+    Kernel::SlerpQuatsEach,
+    Kernel::TransformPoints,
+    Kernel::RotateVec3s,
+    Kernel::FromEuler,
+    Kernel::ToEuler,
+    Kernel::NormalizeQuats,
+];
+
+thread_local! {
+    static STAGING: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The address of the staging area (`4 * 16 * CHUNK` floats: slots 0, 1 and 2 for the
+/// inputs, slot 3 for the output), allocating it on the first call; 0 with the error kept
+/// when memory runs out.
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_staging_ptr() -> usize {
+    STAGING.with_borrow_mut(|s| {
+        if s.is_empty() {
+            let n = SLOTS * SLOT;
+            if s.try_reserve_exact(n).is_err() {
+                fail(Error::OutOfMemory { bytes: 4 * n });
+                return 0;
+            }
+            s.resize(n, 0.0);
+        }
+        s.as_ptr() as usize
     })
 }
 
-/// Multiplies `n` pairs of quaternions: `out[i] = a[i] * b[i]` (first `b[i]`, then `a[i]`),
-/// the exact product, not renormalized (see `normalizeQuats`). `n = a.length / 4`.
-///
-/// @throws {Error} naming the array whose length does not fit.
-#[wasm_bindgen(js_name = mulQuats)]
-pub fn mul_quats(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    a: &[f32],
-    b: &[f32],
-) -> Result<(), JsError> {
-    with_out("mulQuats", out, |out| batch::mul_quats(a, b, out))
+/// Elements per chunk ([`CHUNK`]) and floats per slot, in the output area.
+#[wasm_bindgen]
+pub fn batch_layout() {
+    #[allow(clippy::cast_precision_loss)]
+    put64(0, &[CHUNK as f64, SLOT as f64]);
 }
 
-/// Multiplies `n` pairs of column-major 4x4 matrices: `out[i] = a[i] * b[i]` (as gl-matrix
-/// `mat4.multiply`; e.g. world = parent world * local). `n = a.length / 16`.
-///
-/// @throws {Error} naming the array whose length does not fit.
-#[wasm_bindgen(js_name = mulMat4s)]
-pub fn mul_mat4s(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    a: &[f32],
-    b: &[f32],
-) -> Result<(), JsError> {
-    with_out("mulMat4s", out, |out| batch::mul_mat4s(a, b, out))
+/// The strides of `kernel`'s arguments (inputs, then `out`; 0 for a fixed 16-float argument)
+/// into the output area; returns how many there are (0 for an unknown kernel).
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_strides(kernel: u32) -> u32 {
+    let Some(k) = KERNELS.get(kernel as usize) else {
+        return 0;
+    };
+    let s = k.strides();
+    #[allow(clippy::cast_precision_loss)]
+    let v: Vec<f64> = s.iter().map(|&x| x as f64).collect();
+    put64(0, &v);
+    s.len() as u32
 }
 
-/// Slerps `n` pairs at one parameter: `out[i] = slerp(a[i], b[i], t)` along the shorter arc,
-/// within 1e-6 rad of the exact slerp (worst measured 2.3e-7), also for nearly identical and
-/// nearly opposite pairs; inputs need not be unit, results are. For `t` in `[0, 1]` the
-/// weights are polynomials (Eberly's series, no trigonometry); other `t` use the f64 slerp.
-/// `n = a.length / 4`.
-///
-/// @throws {Error} naming the array whose length does not fit, for a non-finite `t`, or for
-/// a zero or non-finite quaternion.
-#[wasm_bindgen(js_name = slerpQuats)]
-pub fn slerp_quats(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    a: &[f32],
-    b: &[f32],
-    t: f32,
-) -> Result<(), JsError> {
-    const F: &str = "slerpQuats";
-    let t = finite(F, "t", t)?;
-    with_out(F, out, |out| batch::slerp_quats(a, b, t, out))
+/// The element count of `kernel` for arguments of these lengths (inputs, then `out`; unused
+/// ones 0) into the output area, or the failure status with the core's error.
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_count(kernel: u32, l0: f64, l1: f64, l2: f64, l3: f64) -> u32 {
+    let Some(k) = KERNELS.get(kernel as usize).copied() else {
+        return fail(unknown_kernel());
+    };
+    // JS passes lengths of real arrays: integers below 2^53, which fit a usize on wasm32
+    // only below 2^32; anything larger cannot be one of our arrays anyway.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let len = |l: f64| {
+        if (0.0..=f64::from(u32::MAX)).contains(&l) {
+            l as usize
+        } else {
+            usize::MAX
+        }
+    };
+    let lens = [len(l0), len(l1), len(l2), len(l3)];
+    match k.count(&lens[..k.strides().len()]) {
+        Ok(n) => {
+            #[allow(clippy::cast_precision_loss)]
+            put64(0, &[n as f64]);
+            0
+        }
+        Err(e) => fail(e),
+    }
 }
 
-/// Slerps `n` pairs, each at its own parameter: `out[i] = slerp(a[i], b[i], t[i])`.
-/// `n = a.length / 4`; `t` holds `n` floats.
-///
-/// @throws {Error} as `slerpQuats`.
-#[wasm_bindgen(js_name = slerpQuatsEach)]
-pub fn slerp_quats_each(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    a: &[f32],
-    b: &[f32],
-    t: &[f32],
-) -> Result<(), JsError> {
-    with_out("slerpQuatsEach", out, |out| {
-        batch::slerp_quats_each(a, b, t, out)
-    })
+fn unknown_kernel() -> Error {
+    Error::OutOfRange {
+        arg: "kernel",
+        expected: "a batch kernel index",
+    }
 }
 
-/// Transforms `n` points by one column-major 4x4 `matrix` (`w = 1`): `out[i] = M p[i]`,
-/// divided by `w` when the matrix is projective (as gl-matrix `vec3.transformMat4` and
-/// three.js `Vector3.applyMatrix4`). `n = points.length / 3`.
-///
-/// @throws {Error} naming the array whose length does not fit.
-#[wasm_bindgen(js_name = transformPoints)]
-pub fn transform_points(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    matrix: &[f32],
-    points: &[f32],
-) -> Result<(), JsError> {
-    with_out("transformPoints", out, |out| {
-        batch::transform_points(matrix, points, out)
-    })
-}
-
-/// Rotates `n` vectors, each by its own quaternion: `out[i] = q[i] v[i] q[i]^-1`.
-/// `n = rotations.length / 4`; `vectors` and `out` hold `3n` floats.
-///
-/// @throws {Error} naming the array whose length does not fit.
-#[wasm_bindgen(js_name = rotateVec3s)]
-pub fn rotate_vec3s(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    rotations: &[f32],
-    vectors: &[f32],
-) -> Result<(), JsError> {
-    with_out("rotateVec3s", out, |out| {
-        batch::rotate_vec3s(rotations, vectors, out)
-    })
-}
-
-/// Converts `n` triples of Euler angles (radians, positional: see `Quat.fromEuler`) in
-/// `order` into quaternions. `n = angles.length / 3`; `out` holds `4n` floats.
-///
-/// @throws {Error} for an unknown order, or naming the array whose length does not fit.
-#[wasm_bindgen(js_name = eulerToQuats)]
-pub fn euler_to_quats(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    angles: &[f32],
-    #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
-) -> Result<(), JsError> {
-    const F: &str = "eulerToQuats";
-    let o = parse_order(F, order)?;
-    with_out(F, out, |out| batch::from_euler(o, angles, out))
-}
-
-/// Converts `n` quaternions into Euler angles of `order` (radians, positional; the ranges
-/// and gimbal-lock handling of `Quat.toEuler`). `n = quats.length / 4`; `out` holds `3n`.
-///
-/// @throws {Error} for an unknown order, naming the array whose length does not fit, or for
-/// a zero or non-finite quaternion.
-#[wasm_bindgen(js_name = quatsToEuler)]
-pub fn quats_to_euler(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    quats: &[f32],
-    #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
-) -> Result<(), JsError> {
-    const F: &str = "quatsToEuler";
-    let o = parse_order(F, order)?;
-    with_out(F, out, |out| batch::to_euler(o, quats, out))
-}
-
-/// Normalizes `n` quaternions: `out[i] = q[i] / |q[i]|` (in f64). `n = quats.length / 4`.
-///
-/// @throws {Error} naming the array whose length does not fit, or for a zero or non-finite
-/// quaternion.
-#[wasm_bindgen(js_name = normalizeQuats)]
-pub fn normalize_quats(
-    #[wasm_bindgen(unchecked_param_type = "Float32Array")] out: &JsValue,
-    quats: &[f32],
-) -> Result<(), JsError> {
-    with_out("normalizeQuats", out, |out| {
-        batch::normalize_quats(quats, out)
+/// Runs `kernel` on `n <= CHUNK` elements in the staging slots (`t`: the slerp parameter;
+/// `order_index`: the Euler order), writing slot 3.
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_run(kernel: u32, n: u32, t: f32, order_index: u32) -> u32 {
+    let n = n as usize;
+    if n > CHUNK {
+        return fail(Error::OutOfRange {
+            arg: "n",
+            expected: "at most one chunk of elements",
+        });
+    }
+    let Some(k) = KERNELS.get(kernel as usize).copied() else {
+        return fail(unknown_kernel());
+    };
+    STAGING.with_borrow_mut(|s| {
+        if s.len() < SLOTS * SLOT {
+            return fail(Error::OutOfRange {
+                arg: "staging",
+                expected: "the staging area allocated by init()",
+            });
+        }
+        let (inputs, out) = s.split_at_mut(3 * SLOT);
+        let (a, rest) = inputs.split_at(SLOT);
+        let (b, c) = rest.split_at(SLOT);
+        let strides = k.strides();
+        let (ins, os) = strides.split_at(strides.len() - 1);
+        // A stride of 0 is the fixed 16-float argument (transform_points' matrix).
+        fn take(slot: &[f32], w: usize, n: usize) -> &[f32] {
+            &slot[..if w == 0 { 16 } else { w * n }]
+        }
+        let part = |slot, i: usize| take(slot, ins.get(i).copied().unwrap_or(0), n);
+        let out = &mut out[..os[0] * n];
+        let r = match k {
+            Kernel::ComposeTrs => batch::compose_trs(part(a, 0), part(b, 1), part(c, 2), out),
+            Kernel::MulQuats => batch::mul_quats(part(a, 0), part(b, 1), out),
+            Kernel::HamiltonQuats => batch::hamilton_quats(part(a, 0), part(b, 1), out),
+            Kernel::MulMat4s => batch::mul_mat4s(part(a, 0), part(b, 1), out),
+            Kernel::SlerpQuats => batch::slerp_quats(part(a, 0), part(b, 1), t, out),
+            Kernel::SlerpQuatsEach => {
+                batch::slerp_quats_each(part(a, 0), part(b, 1), part(c, 2), out)
+            }
+            Kernel::TransformPoints => batch::transform_points(part(a, 0), part(b, 1), out),
+            Kernel::RotateVec3s => batch::rotate_vec3s(part(a, 0), part(b, 1), out),
+            Kernel::FromEuler => {
+                order(order_index).and_then(|o| batch::from_euler(o, part(a, 0), out))
+            }
+            Kernel::ToEuler => order(order_index).and_then(|o| batch::to_euler(o, part(a, 0), out)),
+            Kernel::NormalizeQuats => batch::normalize_quats(part(a, 0), out),
+        };
+        match r {
+            Ok(()) => 0,
+            Err(e) => fail(e),
+        }
     })
 }

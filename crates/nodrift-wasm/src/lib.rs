@@ -1,50 +1,29 @@
 //! # nodrift-wasm
 //!
-//! The `wasm-bindgen` layer of the npm package `nodrift`: a thin, JS-shaped face of the
-//! [`nodrift`] core. It has no math of its own; it validates what JS hands it, calls the core,
-//! and turns every [`nodrift::Error`] into a thrown JS `Error` whose message names the function
-//! and the argument (`"Quat.fromAxisAngle: `axis` has zero length, no direction"`).
+//! The private, low-level wasm surface of the npm package `nodrift`. Users never see it: the
+//! public API is the hand-written JS layer in `js/` (`Quat`, `Trs`, the batch functions,
+//! `TransformPool`, `DriftSimulator`), which holds values as plain JS objects and calls in here
+//! for every computation.
 //!
-//! What it exports (camelCase in JS):
+//! The shape of every export is the same, so that a call costs no allocation and JS keeps
+//! control of everything a user can observe:
 //!
-//! - [`Quat`]: a unit-quaternion value class: construction from axis-angle, 24 Euler orders and
-//!   matrices; products, interpolation (slerp, nlerp, squad, log / exp / pow), swing-twist.
-//! - [`Trs`]: translation, rotation and scale kept apart (the seed's `Pose`), composed to a
-//!   matrix on demand; `setRotation` leaves the scale bit-exact.
-//! - the seed's "set rotation" strategies on `Float32Array(16)` matrices, clearly named, and
-//!   `decompose`: `setRotationNaive` (drifts), `setRotationAndScale`, `setRotationQuantized`,
-//!   `orthonormalizeGramSchmidt`.
-//! - [`DriftSimulator`]: the seed's drift experiment, stepped in chunks.
-//! - batch functions over `Float32Array`s (`composeTrs`, `mulQuats`, `slerpQuats`,
-//!   `transformPoints`, `eulerToQuats`, ...) and [`TransformPool`], whose storage lives in
-//!   wasm memory, for real work.
+//! - numbers in, as `f32` arguments (matrices through the operand area of [`io`]);
+//! - results out, in the output area of [`io`], which JS reads as a `Float64Array`;
+//! - a status: 0 for success; otherwise the core's [`nodrift::Error`] is kept, and JS asks for
+//!   its message and code ([`io::error_message`], [`io::error_code`]) and throws;
+//! - objects that own memory are behind handles ([`slab`]), never raw pointers.
 //!
-//! Conventions: `f32`; column-major matrices (`p' = M p`), the layout of WebGL, three.js
-//! `Matrix4.elements` and gl-matrix; quaternions `[x, y, z, w]`; radians; positional Euler
-//! angles (the first angle turns about the first axis of the order).
-//!
-//! Nothing here panics on any input: lengths are checked before indexing, and errors are
-//! returned as `JsError` (the release profile aborts on panic, which JS would see as
-//! `RuntimeError: unreachable`).
+//! There is no math here: each export validates nothing JS could not get wrong by accident
+//! (it rechecks finiteness, indices and handles, so that no input can panic), calls the core,
+//! and writes the result. Nothing panics on any input: the release profile aborts on panic,
+//! which JS would see as `RuntimeError: unreachable`.
 
-mod batch;
-mod drift;
-mod matrix;
-mod pool;
-mod quat;
-mod trs;
-mod util;
-
-pub use batch::*;
-pub use drift::DriftSimulator;
-pub use matrix::*;
-pub use pool::TransformPool;
-pub use quat::Quat;
-pub use trs::{Trs, decompose, decompose_polar};
-
-/// The message the bindings give a core error (for the tests: it must equal its `Display`).
-#[doc(hidden)]
-#[must_use]
-pub fn error_message_for_tests(e: &nodrift::Error) -> String {
-    util::message(e)
-}
+pub mod batch;
+pub mod drift;
+pub mod io;
+pub mod matrix;
+pub mod pool;
+pub mod quat;
+mod slab;
+pub mod trs;

@@ -1,447 +1,397 @@
-//! `Quat`: the quaternion value class.
+//! Quaternions and Euler angles: numbers in, results in the output area (see [`crate::io`]).
+//!
+//! Quaternions arrive as four `f32` arguments `x y z w`; the JS class `Quat` holds them.
 
-use nodrift::glam::{self, Vec3};
-use nodrift::{euler, interp, quat};
+use nodrift::euler::{self, EulerOrder};
+use nodrift::glam::{Mat4, Quat};
+use nodrift::{Error, interp, quat};
 use wasm_bindgen::prelude::*;
 
-use crate::util::{err, f32s, finite, mat3, mat4, num, parse_order, quat4, set, vec3, xyz};
+use crate::io::{
+    fail, finite_quat, in_array, in_mat3, in_mat4, put, ret_f32, ret_mat4, ret_quat, ret_vec3, v3,
+};
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS_EULER_ORDER: &'static str = r#"
-/**
- * One of the 24 Euler orders: the 12 axis sequences, intrinsic by default (the same rotation
- * sequence as three.js's order string), or extrinsic with the suffix `"-ext"` (`"XYZ-ext"`
- * equals intrinsic `"ZYX"` with the angles reversed). Letters may be lower case.
- */
-export type EulerOrder =
-  | "XYZ" | "XZY" | "YXZ" | "YZX" | "ZXY" | "ZYX"
-  | "XYX" | "XZX" | "YXY" | "YZY" | "ZXZ" | "ZYZ"
-  | "XYZ-ext" | "XZY-ext" | "YXZ-ext" | "YZX-ext" | "ZXY-ext" | "ZYX-ext"
-  | "XYX-ext" | "XZX-ext" | "YXY-ext" | "YZY-ext" | "ZXZ-ext" | "ZYZ-ext";
-
-/** A rotation as axis and angle: `axis` is a unit `Float32Array(3)`, `angle` radians in `[0, pi]`. */
-export interface AxisAngle {
-  axis: Float32Array;
-  angle: number;
+/// A quaternion from its components, or `NonFinite` naming `arg`.
+#[inline]
+fn q(arg: &'static str, x: f32, y: f32, z: f32, w: f32) -> nodrift::Result<Quat> {
+    finite_quat(arg, Quat::from_xyzw(x, y, z, w))
 }
 
-/** The swing-twist decomposition `q = swing * twist`. */
-export interface SwingTwist {
-  /** The rotation about an axis perpendicular to the twist axis. */
-  swing: Quat;
-  /** The rotation about the twist axis. */
-  twist: Quat;
+/// The Euler order with index `i` in [`EulerOrder::ALL`].
+#[inline]
+pub(crate) fn order(i: u32) -> nodrift::Result<EulerOrder> {
+    EulerOrder::ALL
+        .get(i as usize)
+        .copied()
+        .ok_or(Error::OutOfRange {
+            arg: "order",
+            expected: "one of the 24 Euler orders",
+        })
 }
-"#;
 
-/// A quaternion `[x, y, z, w]`; as a rotation, `v' = q v q^-1` (unit length expected).
-///
-/// An immutable value: every operation returns a new `Quat`. Each one owns a little wasm
-/// memory, freed by `free()`, by `using` (`Symbol.dispose`) or, eventually, by the garbage
-/// collector. For many rotations at once use the batch functions (`mulQuats`, `slerpQuats`,
-/// ...) on `Float32Array`s instead: one call for all of them.
-///
-/// Every method throws an `Error` naming the argument for NaN or infinite input, and on use
-/// after `free()`.
+/// The number of Euler orders (24).
 #[wasm_bindgen]
-#[derive(Clone, Copy, Debug)]
-pub struct Quat(pub(crate) glam::Quat);
+#[must_use]
+pub fn euler_order_count() -> u32 {
+    EulerOrder::ALL.len() as u32
+}
 
-impl Quat {
-    fn wrap(r: nodrift::Result<glam::Quat>, func: &'static str) -> Result<Quat, JsError> {
-        r.map(Quat).map_err(err(func))
+/// The name of Euler order `i` (`"XYZ"`, ..., `"ZYZ-ext"`), or `""` past the end.
+#[wasm_bindgen]
+#[must_use]
+pub fn euler_order_name(i: u32) -> String {
+    order(i).map(|o| o.to_string()).unwrap_or_default()
+}
+
+/// The index of the order `name` parses to (letters in either case, `-ext` suffix), or -1
+/// with the error kept.
+#[wasm_bindgen]
+#[must_use]
+pub fn euler_order_parse(name: &str) -> i32 {
+    match name.parse::<EulerOrder>() {
+        Ok(o) => EulerOrder::ALL
+            .iter()
+            .position(|a| *a == o)
+            .and_then(|i| i32::try_from(i).ok())
+            .unwrap_or(-1),
+        Err(e) => {
+            fail(e);
+            -1
+        }
     }
 }
 
+/// The drift-free product of two rotations, `a * b` normalized in f64.
 #[wasm_bindgen]
-impl Quat {
-    /// A quaternion with the given components, stored as given (not normalized; call
-    /// `normalize()` to make a rotation of it).
-    ///
-    /// @throws {Error} if a component is NaN or infinite.
-    #[wasm_bindgen(constructor)]
-    pub fn new(x: f32, y: f32, z: f32, w: f32) -> Result<Quat, JsError> {
-        const F: &str = "new Quat";
-        Ok(Quat(glam::Quat::from_xyzw(
-            finite(F, "x", x)?,
-            finite(F, "y", y)?,
-            finite(F, "z", z)?,
-            finite(F, "w", w)?,
-        )))
-    }
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_mul(ax: f32, ay: f32, az: f32, aw: f32, bx: f32, by: f32, bz: f32, bw: f32) -> u32 {
+    ret_quat(quat::mul(
+        Quat::from_xyzw(ax, ay, az, aw),
+        Quat::from_xyzw(bx, by, bz, bw),
+    ))
+}
 
-    /// The identity rotation `[0, 0, 0, 1]`.
-    pub fn identity() -> Quat {
-        Quat(quat::IDENTITY)
-    }
+/// The exact Hamilton product `a * b` of any two quaternions (not renormalized).
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_hamilton(
+    ax: f32,
+    ay: f32,
+    az: f32,
+    aw: f32,
+    bx: f32,
+    by: f32,
+    bz: f32,
+    bw: f32,
+) -> u32 {
+    ret_quat(
+        q("q", ax, ay, az, aw)
+            .and_then(|a| Ok(quat::hamilton(a, q("r", bx, by, bz, bw)?)))
+            .and_then(|p| {
+                finite_quat("r", p).map_err(|_| Error::OutOfRange {
+                    arg: "r",
+                    expected: "quaternions whose product fits in f32 (below about 3.4e38)",
+                })
+            }),
+    )
+}
 
-    /// A quaternion from an array `[x, y, z, w]` (a `Float32Array`, a plain array or a three.js
-    /// / gl-matrix quaternion's array), stored as given.
-    ///
-    /// @throws {Error} unless `array` has length 4 and finite values.
-    #[wasm_bindgen(js_name = fromArray)]
-    pub fn from_array(array: &[f32]) -> Result<Quat, JsError> {
-        quat4("Quat.fromArray", "array", array).map(Quat)
-    }
+/// The conjugate `[-x, -y, -z, w]`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_conjugate(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    ret_quat(q("q", x, y, z, w).map(quat::conjugate))
+}
 
-    /// The rotation of `angle` radians about the axis `(ax, ay, az)` (right-handed: counter-
-    /// clockwise looking down the axis at the origin). The axis need not be unit length.
-    ///
-    /// @throws {Error} for a zero or non-finite axis or a non-finite angle.
-    #[wasm_bindgen(js_name = fromAxisAngle)]
-    pub fn from_axis_angle(ax: f32, ay: f32, az: f32, angle: f32) -> Result<Quat, JsError> {
-        Self::wrap(
-            quat::from_axis_angle(Vec3::new(ax, ay, az), angle),
-            "Quat.fromAxisAngle",
-        )
-    }
+/// The inverse `q* / |q|²`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_inverse(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    ret_quat(quat::inverse(Quat::from_xyzw(x, y, z, w)))
+}
 
-    /// The rotation of the Euler angles `a, b, c` (radians) in `order`. Positional, as in glam,
-    /// Eigen and SciPy: `a` turns about the first axis of the order, so
-    /// `fromEuler(a, b, c, "YXZ") = qY(a) qX(b) qZ(c)` (intrinsic), and the seed's Eq. 5 is
-    /// `fromEuler(yaw, pitch, roll, "ZYX")`. three.js names angles by axis instead:
-    /// `new THREE.Euler(x, y, z, "YXZ")` is `Quat.fromEuler(y, x, z, "YXZ")`.
-    ///
-    /// @throws {Error} for an unknown order or a non-finite angle.
-    #[wasm_bindgen(js_name = fromEuler)]
-    pub fn from_euler(
-        a: f32,
-        b: f32,
-        c: f32,
-        #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
-    ) -> Result<Quat, JsError> {
-        const F: &str = "Quat.fromEuler";
-        let o = parse_order(F, order)?;
-        Self::wrap(euler::try_from_euler(o, a, b, c), F)
-    }
+/// `q / |q|`, in f64.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_normalize(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    ret_quat(quat::normalize(Quat::from_xyzw(x, y, z, w)))
+}
 
-    /// The rotation of a column-major 3x3 matrix (`Float32Array(9)`). Scaled columns are
-    /// accepted (the scale is divided out) and so are slightly drifted matrices (the nearest
-    /// rotation is returned); rotations near 180 degrees are exact. The result has `w >= 0`.
-    ///
-    /// @throws {Error} unless `m` has 9 finite values; for a singular matrix, or a reflection
-    /// (negative determinant: no rotation equals a mirror).
-    #[wasm_bindgen(js_name = fromMat3)]
-    pub fn from_mat3(m: &[f32]) -> Result<Quat, JsError> {
-        const F: &str = "Quat.fromMat3";
-        Self::wrap(quat::from_mat3(&mat3(F, "m", m)?), F)
+/// `|q|`, in f64 (finite for every finite quaternion).
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_length(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    match q("q", x, y, z, w) {
+        Ok(q) => {
+            crate::io::put64(0, &[quat::length(q)]);
+            0
+        }
+        Err(e) => fail(e),
     }
+}
 
-    /// The rotation of the upper 3x3 of a column-major 4x4 matrix (`Float32Array(16)`, e.g.
-    /// three.js `Matrix4.elements` or a gl-matrix `mat4`); see `fromMat3`.
-    ///
-    /// @throws {Error} as `fromMat3`, and for a projective matrix (bottom row not `0 0 0 1`).
-    #[wasm_bindgen(js_name = fromMat4)]
-    pub fn from_mat4(m: &[f32]) -> Result<Quat, JsError> {
-        const F: &str = "Quat.fromMat4";
-        Self::wrap(quat::from_mat4(&mat4(F, "m", m)?), F)
+/// The 4D dot product, in f64.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_dot(ax: f32, ay: f32, az: f32, aw: f32, bx: f32, by: f32, bz: f32, bw: f32) -> u32 {
+    match q("q", ax, ay, az, aw).and_then(|a| Ok((a, q("r", bx, by, bz, bw)?))) {
+        Ok((a, b)) => {
+            crate::io::put64(0, &[quat::dot(a, b)]);
+            0
+        }
+        Err(e) => fail(e),
     }
+}
 
-    /// The shortest rotation that turns direction `from` onto direction `to` (arrays of 3,
-    /// any non-zero length). Exact for nearly parallel and nearly opposite directions.
-    ///
-    /// @throws {Error} for a zero or non-finite direction, or arrays not of length 3.
-    #[wasm_bindgen(js_name = fromRotationArc)]
-    pub fn from_rotation_arc(from: &[f32], to: &[f32]) -> Result<Quat, JsError> {
-        const F: &str = "Quat.fromRotationArc";
-        Self::wrap(
-            interp::from_rotation_arc(vec3(F, "from", from)?, vec3(F, "to", to)?),
-            F,
-        )
-    }
+/// Whether every component differs by at most `epsilon`: 1 or 0.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_equals(
+    ax: f32,
+    ay: f32,
+    az: f32,
+    aw: f32,
+    bx: f32,
+    by: f32,
+    bz: f32,
+    bw: f32,
+    epsilon: f32,
+) -> u32 {
+    u32::from(Quat::from_xyzw(ax, ay, az, aw).abs_diff_eq(Quat::from_xyzw(bx, by, bz, bw), epsilon))
+}
 
-    /// The rotation that turns `+Z` onto `forward` and `+Y` as close to `up` as it can
-    /// (three.js `Object3D.lookAt` for objects, Unity's `LookRotation`). For a camera, which
-    /// looks down `-Z`, pass the negated view direction.
-    ///
-    /// @throws {Error} for zero or non-finite vectors, or `up` parallel to `forward`.
-    #[wasm_bindgen(js_name = lookRotation)]
-    pub fn look_rotation(forward: &[f32], up: &[f32]) -> Result<Quat, JsError> {
-        const F: &str = "Quat.lookRotation";
-        Self::wrap(
-            interp::look_rotation(vec3(F, "forward", forward)?, vec3(F, "up", up)?),
-            F,
-        )
-    }
+/// The angle of the rotation from `a` to `b`.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_angle_to(
+    ax: f32,
+    ay: f32,
+    az: f32,
+    aw: f32,
+    bx: f32,
+    by: f32,
+    bz: f32,
+    bw: f32,
+) -> u32 {
+    ret_f32(quat::angle_between(
+        Quat::from_xyzw(ax, ay, az, aw),
+        Quat::from_xyzw(bx, by, bz, bw),
+    ))
+}
 
-    /// Spherical cubic interpolation (squad) between keys `q1` (at `t = 0`) and `q2` (at
-    /// `t = 1`), with the neighbouring keys `q0` and `q3`, for curves through many keys with
-    /// continuous angular velocity. At the ends of a key list pass the end key twice.
-    ///
-    /// @throws {Error} for a zero or non-finite key or `t`.
-    pub fn squad(q0: &Quat, q1: &Quat, q2: &Quat, q3: &Quat, t: f32) -> Result<Quat, JsError> {
-        Self::wrap(interp::squad(q0.0, q1.0, q2.0, q3.0, t), "Quat.squad")
-    }
+/// `q v q^-1`.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_rotate_vec3(x: f32, y: f32, z: f32, w: f32, vx: f32, vy: f32, vz: f32) -> u32 {
+    ret_vec3(v3("v", vx, vy, vz).and_then(|v| quat::rotate_vec3(Quat::from_xyzw(x, y, z, w), v)))
+}
 
-    /// The inner control point of squad at key `cur`, from its neighbours (Shoemake).
-    ///
-    /// @throws {Error} for a zero or non-finite key.
-    #[wasm_bindgen(js_name = squadTangent)]
-    pub fn squad_tangent(prev: &Quat, cur: &Quat, next: &Quat) -> Result<Quat, JsError> {
-        Self::wrap(
-            interp::squad_tangent(prev.0, cur.0, next.0),
-            "Quat.squadTangent",
-        )
-    }
+/// The rotation of `angle` about `axis`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_from_axis_angle(ax: f32, ay: f32, az: f32, angle: f32) -> u32 {
+    ret_quat(v3("axis", ax, ay, az).and_then(|axis| quat::from_axis_angle(axis, angle)))
+}
 
-    /// The `x` component.
-    #[wasm_bindgen(getter)]
-    pub fn x(&self) -> f32 {
-        self.0.x
-    }
+/// The rotation of positional Euler angles in order `order` (an index).
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_from_euler(a: f32, b: f32, c: f32, order_index: u32) -> u32 {
+    ret_quat(order(order_index).and_then(|o| euler::try_from_euler(o, a, b, c)))
+}
 
-    /// The `y` component.
-    #[wasm_bindgen(getter)]
-    pub fn y(&self) -> f32 {
-        self.0.y
+/// The positional Euler angles of `q` in order `order`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_to_euler(x: f32, y: f32, z: f32, w: f32, order_index: u32) -> u32 {
+    match order(order_index).and_then(|o| euler::to_euler(o, q("q", x, y, z, w)?)) {
+        Ok(a) => {
+            put(&a);
+            0
+        }
+        Err(e) => fail(e),
     }
+}
 
-    /// The `z` component.
-    #[wasm_bindgen(getter)]
-    pub fn z(&self) -> f32 {
-        self.0.z
+/// Whether `q` is at gimbal lock in `order`: 1 or 0 (2 with the error kept).
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_is_gimbal_locked(x: f32, y: f32, z: f32, w: f32, order_index: u32) -> u32 {
+    match order(order_index).and_then(|o| Ok((o, q("q", x, y, z, w)?))) {
+        Ok((o, q)) => u32::from(euler::is_gimbal_locked(o, q)),
+        Err(e) => fail(e) + 1,
     }
+}
 
-    /// The `w` (scalar) component.
-    #[wasm_bindgen(getter)]
-    pub fn w(&self) -> f32 {
-        self.0.w
-    }
+/// The distance of the middle Euler angle from gimbal lock.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_gimbal_lock_distance(x: f32, y: f32, z: f32, w: f32, order_index: u32) -> u32 {
+    ret_f32(order(order_index).and_then(|o| euler::gimbal_lock_distance(o, q("q", x, y, z, w)?)))
+}
 
-    /// `[x, y, z, w]` as a new `Float32Array(4)`; `new THREE.Quaternion().fromArray(q.toArray())`
-    /// and gl-matrix `quat` read it as is.
-    #[wasm_bindgen(js_name = toArray)]
-    pub fn to_array(&self) -> js_sys::Float32Array {
-        f32s(&self.0.to_array())
+/// The rotation matrix, 9 numbers column-major.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_to_mat3(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    match quat::to_mat3(Quat::from_xyzw(x, y, z, w)) {
+        Ok(m) => {
+            put(&m.to_cols_array());
+            0
+        }
+        Err(e) => fail(e),
     }
+}
 
-    /// A copy of this quaternion.
-    #[wasm_bindgen(js_name = clone)]
-    pub fn clone_js(&self) -> Quat {
-        *self
-    }
+/// The rotation matrix as a 4x4, 16 numbers column-major.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_to_mat4(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    ret_mat4(quat::to_mat3(Quat::from_xyzw(x, y, z, w)).map(Mat4::from_mat3))
+}
 
-    /// The Hamilton product `this * r`: as rotations, first `r`, then `this`
-    /// (`quat.multiply(out, this, r)` in gl-matrix, `multiplyQuaternions(this, r)` in three.js).
-    /// Not renormalized: the exact product; see `compose` to chain rotations without drift.
-    pub fn mul(&self, r: &Quat) -> Quat {
-        Quat(quat::mul(self.0, r.0))
-    }
+/// The rotation of the 3x3 matrix in the operand area.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_from_mat3() -> u32 {
+    ret_quat(quat::from_mat3(&in_mat3()))
+}
 
-    /// The rotation `this * r` (first `r`, then `this`), computed in f64 and renormalized:
-    /// chain it 10^6 times and `|q|` stays within 1e-7 of 1.
-    ///
-    /// @throws {Error} if either quaternion is zero.
-    pub fn compose(&self, r: &Quat) -> Result<Quat, JsError> {
-        Self::wrap(quat::compose(self.0, r.0), "Quat.compose")
-    }
+/// The rotation of the 4x4 matrix in the operand area.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_from_mat4() -> u32 {
+    ret_quat(quat::from_mat4(&in_mat4()))
+}
 
-    /// The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion.
-    pub fn conjugate(&self) -> Quat {
-        Quat(quat::conjugate(self.0))
+/// Axis (3 numbers) and angle.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_to_axis_angle(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    match quat::to_axis_angle(Quat::from_xyzw(x, y, z, w)) {
+        Ok((axis, angle)) => {
+            put(&[axis.x, axis.y, axis.z, angle]);
+            0
+        }
+        Err(e) => fail(e),
     }
+}
 
-    /// The inverse `conjugate / |q|^2`, for any non-zero quaternion.
-    ///
-    /// @throws {Error} for a zero quaternion.
-    pub fn inverse(&self) -> Result<Quat, JsError> {
-        Self::wrap(quat::inverse(self.0), "Quat.inverse")
-    }
+/// Which interpolation [`quat_interp`] runs.
+const SLERP: u32 = 0;
+const SLERP_LONG: u32 = 1;
+const NLERP: u32 = 2;
 
-    /// `this / |this|` (computed in f64, so tiny and huge quaternions normalize too).
-    ///
-    /// @throws {Error} for a zero quaternion.
-    pub fn normalize(&self) -> Result<Quat, JsError> {
-        Self::wrap(quat::normalize(self.0), "Quat.normalize")
-    }
+/// Slerp (`kind` 0), slerp along the longer arc (1) or nlerp (2) from `a` to `b` at `t`.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_interp(
+    kind: u32,
+    ax: f32,
+    ay: f32,
+    az: f32,
+    aw: f32,
+    bx: f32,
+    by: f32,
+    bz: f32,
+    bw: f32,
+    t: f32,
+) -> u32 {
+    let (a, b) = (
+        Quat::from_xyzw(ax, ay, az, aw),
+        Quat::from_xyzw(bx, by, bz, bw),
+    );
+    ret_quat(match kind {
+        SLERP => interp::slerp(a, b, t),
+        SLERP_LONG => interp::slerp_long(a, b, t),
+        NLERP => interp::nlerp(a, b, t),
+        _ => Err(Error::OutOfRange {
+            arg: "kind",
+            expected: "0, 1 or 2",
+        }),
+    })
+}
 
-    /// The length `|q| = sqrt(x² + y² + z² + w²)`.
-    pub fn length(&self) -> f32 {
-        self.0.length()
-    }
+/// The quaternion logarithm.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_log(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    ret_quat(q("q", x, y, z, w).and_then(interp::log))
+}
 
-    /// The 4D dot product with `r`.
-    pub fn dot(&self, r: &Quat) -> f32 {
-        self.0.dot(r.0)
-    }
+/// The quaternion exponential.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_exp(x: f32, y: f32, z: f32, w: f32) -> u32 {
+    ret_quat(q("q", x, y, z, w).and_then(interp::exp))
+}
 
-    /// Whether every component is within `epsilon` of `r`'s (default 1e-6). `q` and `-q` are
-    /// the same rotation but not equal here; use `angleTo` to compare rotations.
-    pub fn equals(&self, r: &Quat, epsilon: Option<f32>) -> bool {
-        self.0.abs_diff_eq(r.0, epsilon.unwrap_or(1e-6))
-    }
+/// `q` to the power `t`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_pow(x: f32, y: f32, z: f32, w: f32, t: f32) -> u32 {
+    ret_quat(interp::pow(Quat::from_xyzw(x, y, z, w), t))
+}
 
-    /// The angle in radians, in `[0, pi]`, of the rotation from `this` to `b`. Accurate to
-    /// f32 rounding for every angle down to the smallest (gl-matrix's `getAngle` returns NaN
-    /// or 0 for small ones); `q` and `-q` give 0.
-    ///
-    /// @throws {Error} if either quaternion is zero.
-    #[wasm_bindgen(js_name = angleTo)]
-    pub fn angle_to(&self, b: &Quat) -> Result<f32, JsError> {
-        quat::angle_between(self.0, b.0).map_err(err("Quat.angleTo"))
+/// Swing (4 numbers) then twist (4 numbers) about `axis`.
+#[wasm_bindgen]
+#[must_use]
+#[allow(clippy::too_many_arguments)]
+pub fn quat_swing_twist(x: f32, y: f32, z: f32, w: f32, ax: f32, ay: f32, az: f32) -> u32 {
+    match v3("axis", ax, ay, az).and_then(|axis| interp::swing_twist(q("q", x, y, z, w)?, axis)) {
+        Ok((swing, twist)) => {
+            put(&[
+                swing.x, swing.y, swing.z, swing.w, twist.x, twist.y, twist.z, twist.w,
+            ]);
+            0
+        }
+        Err(e) => fail(e),
     }
+}
 
-    /// Rotates the vector `(x, y, z)`: `q v q^-1`; returns a new `Float32Array(3)`.
-    /// `this` need not be unit (the result does not depend on its length).
-    ///
-    /// @throws {Error} for a zero quaternion or a non-finite vector.
-    #[wasm_bindgen(js_name = rotateVec3)]
-    pub fn rotate_vec3(&self, x: f32, y: f32, z: f32) -> Result<js_sys::Float32Array, JsError> {
-        quat::rotate_vec3(self.0, Vec3::new(x, y, z))
-            .map(|v| f32s(&v.to_array()))
-            .map_err(err("Quat.rotateVec3"))
-    }
+/// Squad between the keys in the operand area (`q0 q1 q2 q3`, 16 numbers) at `t`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_squad(t: f32) -> u32 {
+    let k = |i: usize| {
+        let [x, y, z, w] = in_array::<4>(4 * i);
+        Quat::from_xyzw(x, y, z, w)
+    };
+    ret_quat(interp::squad(k(0), k(1), k(2), k(3), t))
+}
 
-    /// The Euler angles `[a, b, c]` (radians, positional; see `fromEuler`) as a new
-    /// `Float32Array(3)`. The first and third in `[-pi, pi]`, the middle in `[-pi/2, pi/2]`
-    /// (Tait-Bryan) or `[0, pi]` (proper Euler). At gimbal lock the third angle is 0. Round
-    /// trips within 1e-6 rad of orientation, also near gimbal lock.
-    ///
-    /// @throws {Error} for an unknown order or a zero quaternion.
-    #[wasm_bindgen(js_name = toEuler)]
-    pub fn to_euler(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
-    ) -> Result<js_sys::Float32Array, JsError> {
-        const F: &str = "Quat.toEuler";
-        let o = parse_order(F, order)?;
-        euler::to_euler(o, self.0).map(|a| f32s(&a)).map_err(err(F))
-    }
+/// The squad control point at `cur` (the three keys in the operand area, 12 numbers).
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_squad_tangent() -> u32 {
+    let k = |i: usize| {
+        let [x, y, z, w] = in_array::<4>(4 * i);
+        Quat::from_xyzw(x, y, z, w)
+    };
+    ret_quat(interp::squad_tangent(k(0), k(1), k(2)))
+}
 
-    /// Whether this rotation, written as Euler angles in `order`, is at gimbal lock (the
-    /// middle angle within 1e-3 rad of its singular value). `false` for a zero quaternion.
-    ///
-    /// @throws {Error} for an unknown order.
-    #[wasm_bindgen(js_name = isGimbalLocked)]
-    pub fn is_gimbal_locked(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
-    ) -> Result<bool, JsError> {
-        Ok(euler::is_gimbal_locked(
-            parse_order("Quat.isGimbalLocked", order)?,
-            self.0,
-        ))
-    }
+/// The shortest rotation from direction `from` to direction `to`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_from_rotation_arc(fx: f32, fy: f32, fz: f32, tx: f32, ty: f32, tz: f32) -> u32 {
+    ret_quat(
+        v3("from", fx, fy, fz).and_then(|f| interp::from_rotation_arc(f, v3("to", tx, ty, tz)?)),
+    )
+}
 
-    /// The distance in radians of the Euler middle angle from gimbal lock in `order`: 0 at
-    /// the singularity, up to pi/2.
-    ///
-    /// @throws {Error} for an unknown order or a zero quaternion.
-    #[wasm_bindgen(js_name = gimbalLockDistance)]
-    pub fn gimbal_lock_distance(
-        &self,
-        #[wasm_bindgen(unchecked_param_type = "EulerOrder")] order: &str,
-    ) -> Result<f32, JsError> {
-        const F: &str = "Quat.gimbalLockDistance";
-        euler::gimbal_lock_distance(parse_order(F, order)?, self.0).map_err(err(F))
-    }
-
-    /// The rotation matrix as a new column-major `Float32Array(9)` (`M v = q v q^-1`).
-    ///
-    /// @throws {Error} for a zero quaternion.
-    #[wasm_bindgen(js_name = toMat3)]
-    pub fn to_mat3(&self) -> Result<js_sys::Float32Array, JsError> {
-        quat::to_mat3(self.0)
-            .map(|m| f32s(&m.to_cols_array()))
-            .map_err(err("Quat.toMat3"))
-    }
-
-    /// The rotation matrix as a new column-major `Float32Array(16)`, no translation:
-    /// `new THREE.Matrix4().fromArray(q.toMat4())` and gl-matrix read it as is.
-    ///
-    /// @throws {Error} for a zero quaternion.
-    #[wasm_bindgen(js_name = toMat4)]
-    pub fn to_mat4(&self) -> Result<js_sys::Float32Array, JsError> {
-        quat::to_mat3(self.0)
-            .map(|m| f32s(&glam::Mat4::from_mat3(m).to_cols_array()))
-            .map_err(err("Quat.toMat4"))
-    }
-
-    /// The axis (unit `Float32Array(3)`) and angle (radians, in `[0, pi]`) of this rotation.
-    /// The identity gives axis `+X`, angle 0.
-    ///
-    /// @throws {Error} for a zero quaternion.
-    #[wasm_bindgen(js_name = toAxisAngle, unchecked_return_type = "AxisAngle")]
-    pub fn to_axis_angle(&self) -> Result<js_sys::Object, JsError> {
-        let (axis, angle) = quat::to_axis_angle(self.0).map_err(err("Quat.toAxisAngle"))?;
-        let o = js_sys::Object::new();
-        set(&o, "axis", f32s(&axis.to_array()));
-        set(&o, "angle", angle);
-        Ok(o)
-    }
-
-    /// Spherical linear interpolation from `this` (`t = 0`) to `b` (`t = 1`) along the shorter
-    /// arc, at constant angular speed; `t` outside `[0, 1]` extrapolates. Within 1e-6 rad of
-    /// exact, also for nearly identical and nearly opposite inputs.
-    ///
-    /// @throws {Error} for a zero quaternion or a non-finite `t`.
-    pub fn slerp(&self, b: &Quat, t: f32) -> Result<Quat, JsError> {
-        Self::wrap(interp::slerp(self.0, b.0, t), "Quat.slerp")
-    }
-
-    /// Slerp along the longer arc (through more than 180 degrees).
-    ///
-    /// @throws {Error} as `slerp`.
-    #[wasm_bindgen(js_name = slerpLong)]
-    pub fn slerp_long(&self, b: &Quat, t: f32) -> Result<Quat, JsError> {
-        Self::wrap(interp::slerp_long(self.0, b.0, t), "Quat.slerpLong")
-    }
-
-    /// Normalized linear interpolation along the shorter arc: the path of slerp, not at
-    /// constant speed.
-    ///
-    /// @throws {Error} as `slerp`.
-    pub fn nlerp(&self, b: &Quat, t: f32) -> Result<Quat, JsError> {
-        Self::wrap(interp::nlerp(self.0, b.0, t), "Quat.nlerp")
-    }
-
-    /// The quaternion logarithm `[axis * theta, ln |q|]` (for a unit quaternion: half the
-    /// rotation vector, with `w = 0`).
-    ///
-    /// @throws {Error} for a zero quaternion.
-    pub fn log(&self) -> Result<Quat, JsError> {
-        Self::wrap(interp::log(self.0), "Quat.log")
-    }
-
-    /// The quaternion exponential `e^w [v̂ sin |v|, cos |v|]`, the inverse of `log`.
-    ///
-    /// @throws {Error} when the result overflows f32.
-    pub fn exp(&self) -> Result<Quat, JsError> {
-        Self::wrap(interp::exp(self.0), "Quat.exp")
-    }
-
-    /// This rotation to the power `t`: the same axis, `t` times the (shorter) angle.
-    ///
-    /// @throws {Error} for a zero quaternion or a non-finite `t`.
-    pub fn pow(&self, t: f32) -> Result<Quat, JsError> {
-        Self::wrap(interp::pow(self.0, t), "Quat.pow")
-    }
-
-    /// Splits this rotation into `swing * twist`, where `twist` turns about the axis
-    /// `(ax, ay, az)` (any non-zero length) and `swing` about an axis perpendicular to it.
-    ///
-    /// @throws {Error} for a zero quaternion or a zero or non-finite axis.
-    #[wasm_bindgen(js_name = swingTwist, unchecked_return_type = "SwingTwist")]
-    pub fn swing_twist(&self, ax: f32, ay: f32, az: f32) -> Result<js_sys::Object, JsError> {
-        const F: &str = "Quat.swingTwist";
-        let (swing, twist) =
-            interp::swing_twist(self.0, xyz(F, "axis", ax, ay, az)?).map_err(err(F))?;
-        let o = js_sys::Object::new();
-        set(&o, "swing", Quat(swing));
-        set(&o, "twist", Quat(twist));
-        Ok(o)
-    }
-
-    /// `"Quat(x, y, z, w)"`.
-    #[wasm_bindgen(js_name = toString)]
-    pub fn to_string_js(&self) -> String {
-        let q = self.0;
-        format!(
-            "Quat({}, {}, {}, {})",
-            num(q.x),
-            num(q.y),
-            num(q.z),
-            num(q.w)
-        )
-    }
+/// The rotation turning `+Z` onto `forward` with `+Y` towards `up`.
+#[wasm_bindgen]
+#[must_use]
+pub fn quat_look_rotation(fx: f32, fy: f32, fz: f32, ux: f32, uy: f32, uz: f32) -> u32 {
+    ret_quat(
+        v3("forward", fx, fy, fz).and_then(|f| interp::look_rotation(f, v3("up", ux, uy, uz)?)),
+    )
 }

@@ -140,7 +140,7 @@ fn main() {
     let glam_mat = matrix_worst(Quat::from_mat3);
     let nd_slerp = slerp_worst(|a, b, t| interp::slerp(a, b, t).unwrap_or(Quat::NAN));
     let glam_slerp = slerp_worst(|a, b, t| a.slerp(b, t));
-    let nd_drift = chained_drift(|a, b| quat::compose(a, b).unwrap_or(Quat::NAN));
+    let nd_drift = chained_drift(|a, b| quat::mul(a, b).unwrap_or(Quat::NAN));
     let glam_drift = chained_drift(|a, b| a * b);
 
     let row = |what: &str, target: &str, nd: f64, glam: f64, js: &str| {

@@ -3,7 +3,7 @@
 //! ```text
 //! cargo run --release -p nodrift --example drift -- --frames 10000000 [--json]
 //!     [--scale 1.7 | --scale 1.3,0.7,2.1] [--angle 0.02] [--axis 1,2,3]
-//!     [--source fresh|fresh-f64|incremental] [--grid 0.0009765625] [--mantissa-bits 10]
+//!     [--source fresh|fresh_f64|incremental] [--grid 0.0009765625] [--mantissa-bits 10]
 //! ```
 //!
 //! With `--json` stdout holds one JSON object (timing goes to stderr):
@@ -17,7 +17,7 @@ use std::time::Instant;
 use nodrift::drift::{Params, RotationSource, Simulator, StrategyResult};
 use nodrift::glam::Vec3;
 
-const USAGE: &str = "usage: drift [--frames N] [--json] [--scale S | --scale X,Y,Z] [--angle RAD] [--axis X,Y,Z] [--source fresh|fresh-f64|incremental] [--grid G] [--mantissa-bits B]";
+const USAGE: &str = "usage: drift [--frames N] [--json] [--scale S | --scale X,Y,Z] [--angle RAD] [--axis X,Y,Z] [--source fresh|fresh_f64|incremental] [--grid G] [--mantissa-bits B]";
 
 fn main() -> ExitCode {
     match run() {
@@ -43,16 +43,9 @@ fn run() -> Result<(), String> {
             "--angle" => params.angle_per_frame = parse(&value()?)?,
             "--axis" => params.axis = parse_vec3(&value()?, false)?,
             "--source" => {
-                params.source = match value()?.as_str() {
-                    "fresh" => RotationSource::FreshFromAngle,
-                    "fresh-f64" => RotationSource::FreshFromAngleF64,
-                    "incremental" => RotationSource::IncrementalProduct,
-                    other => {
-                        return Err(format!(
-                            "unknown source {other:?}: fresh, fresh-f64 or incremental"
-                        ));
-                    }
-                }
+                params.source = value()?
+                    .parse::<RotationSource>()
+                    .map_err(|e| e.to_string())?;
             }
             "--grid" => params.quantize_grid = parse(&value()?)?,
             "--mantissa-bits" => params.mantissa_bits = Some(parse(&value()?)?),
@@ -80,7 +73,7 @@ fn run() -> Result<(), String> {
     }
     let p = sim.params();
     println!(
-        "{frames} frames; scale {}, {} rad/frame about {}, {:?}, grid {}, mantissa bits {}",
+        "{frames} frames; scale {}, {} rad/frame about {}, source {}, grid {}, mantissa bits {}",
         p.scale,
         p.angle_per_frame,
         p.axis,

@@ -34,7 +34,8 @@
 //! The element count is read from one argument (named in each function's docs); every other
 //! slice must have exactly the matching length. A length that does not fit is an
 //! [`Error::OutOfRange`] or [`Error::WrongLength`] naming the argument, returned before any
-//! output is written. The kernels do not check the values themselves (that would cost as
+//! output is written ([`Kernel::count`] gives the same answer from the lengths alone, before
+//! any data exists). The kernels do not check the values themselves (that would cost as
 //! much as the math): NaN in, NaN out, and rotations are assumed to be unit quaternions as
 //! everywhere in nodrift.
 
@@ -44,36 +45,196 @@ use crate::euler::{self, EulerOrder};
 use crate::{Error, Result};
 use crate::{interp, quat};
 
-/// The number of elements of `stride` floats in `slice`, or an error naming `arg` when the
-/// length is not a multiple of `stride`.
-fn count(arg: &'static str, slice: &[f32], stride: usize, what: &'static str) -> Result<usize> {
-    if slice.len().is_multiple_of(stride) {
-        Ok(slice.len() / stride)
-    } else {
-        Err(Error::OutOfRange {
-            arg,
-            expected: what,
-        })
-    }
+/// The batch kernels, for checking argument lengths before any data moves.
+///
+/// Each kernel function starts with [`Kernel::count`] on the lengths of its slices, so a caller
+/// that knows the lengths before it has the data (the JS bindings, before copying arrays into
+/// wasm memory; a job system, before splitting a batch) gets exactly the error the kernel would
+/// return, from the one place that holds the rules.
+///
+/// ```
+/// use nodrift::batch::{self, Kernel};
+/// use nodrift::Error;
+/// // compose_trs(translations, rotations, scales, out) for 2 transforms:
+/// assert_eq!(Kernel::ComposeTrs.strides(), &[3, 4, 3, 16]);
+/// assert_eq!(Kernel::ComposeTrs.count(&[6, 8, 6, 32]), Ok(2));
+/// let e = Kernel::ComposeTrs.count(&[6, 8, 6, 31]);
+/// assert_eq!(e, Err(Error::WrongLength { arg: "out", expected: 32, given: 31 }));
+/// let mut out = [0.0; 31];
+/// assert_eq!(batch::compose_trs(&[0.0; 6], &[0.0; 8], &[1.0; 6], &mut out), e.map(|_| ()));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kernel {
+    /// [`compose_trs`]`(translations, rotations, scales, out)`.
+    ComposeTrs,
+    /// [`mul_quats`]`(a, b, out)`.
+    MulQuats,
+    /// [`hamilton_quats`]`(a, b, out)`.
+    HamiltonQuats,
+    /// [`mul_mat4s`]`(a, b, out)`.
+    MulMat4s,
+    /// [`slerp_quats`]`(a, b, t, out)`; its `t` is a number, not a slice.
+    SlerpQuats,
+    /// [`slerp_quats_each`]`(a, b, t, out)`.
+    SlerpQuatsEach,
+    /// [`transform_points`]`(matrix, points, out)`.
+    TransformPoints,
+    /// [`rotate_vec3s`]`(rotations, vectors, out)`.
+    RotateVec3s,
+    /// [`from_euler`]`(order, angles, out)`.
+    FromEuler,
+    /// [`to_euler`]`(order, quats, out)`.
+    ToEuler,
+    /// [`normalize_quats`]`(quats, out)`.
+    NormalizeQuats,
 }
 
-/// Checks that `slice` holds exactly `n` elements of `stride` floats.
-fn expect(arg: &'static str, slice: &[f32], n: usize, stride: usize) -> Result<()> {
-    let expected = n.saturating_mul(stride);
-    if slice.len() == expected {
-        Ok(())
-    } else {
-        Err(Error::WrongLength {
-            arg,
-            expected,
-            given: slice.len(),
-        })
-    }
-}
+/// The length of a fixed-size argument (stride 0): one 4x4 matrix.
+const FIXED: usize = 16;
 
 const QUATS: &str = "a length that is a multiple of 4 (x, y, z, w per quaternion)";
 const VEC3S: &str = "a length that is a multiple of 3 (x, y, z per element)";
 const MAT4S: &str = "a length that is a multiple of 16 (one column-major 4x4 matrix per element)";
+
+impl Kernel {
+    /// Every kernel, in declaration order.
+    pub const ALL: [Self; 11] = [
+        Self::ComposeTrs,
+        Self::MulQuats,
+        Self::HamiltonQuats,
+        Self::MulMat4s,
+        Self::SlerpQuats,
+        Self::SlerpQuatsEach,
+        Self::TransformPoints,
+        Self::RotateVec3s,
+        Self::FromEuler,
+        Self::ToEuler,
+        Self::NormalizeQuats,
+    ];
+
+    /// Floats per element of each slice argument, in the order of the kernel function's slice
+    /// parameters, `out` last; 0 marks a fixed-size argument ([`transform_points`]' `matrix`,
+    /// always 16 floats).
+    #[inline]
+    #[must_use]
+    pub const fn strides(self) -> &'static [usize] {
+        match self {
+            Self::ComposeTrs => &[3, 4, 3, 16],
+            Self::MulQuats | Self::HamiltonQuats | Self::SlerpQuats => &[4, 4, 4],
+            Self::MulMat4s => &[16, 16, 16],
+            Self::SlerpQuatsEach => &[4, 4, 1, 4],
+            Self::TransformPoints => &[0, 3, 3],
+            Self::RotateVec3s => &[4, 3, 3],
+            Self::FromEuler => &[3, 4],
+            Self::ToEuler => &[4, 3],
+            Self::NormalizeQuats => &[4, 4],
+        }
+    }
+
+    /// The names of the slice arguments, in the order of [`Kernel::strides`]: the `arg` of
+    /// the errors.
+    const fn args(self) -> &'static [&'static str] {
+        match self {
+            Self::ComposeTrs => &["translations", "rotations", "scales", "out"],
+            Self::MulQuats | Self::HamiltonQuats | Self::MulMat4s | Self::SlerpQuats => {
+                &["a", "b", "out"]
+            }
+            Self::SlerpQuatsEach => &["a", "b", "t", "out"],
+            Self::TransformPoints => &["matrix", "points", "out"],
+            Self::RotateVec3s => &["rotations", "vectors", "out"],
+            Self::FromEuler => &["angles", "out"],
+            Self::ToEuler | Self::NormalizeQuats => &["quats", "out"],
+        }
+    }
+
+    /// The argument the element count is read from (its index in [`Kernel::strides`]) and what
+    /// its length must be, in words: each kernel's documented "`n` is `x.len() / k`".
+    const fn counted(self) -> (usize, &'static str) {
+        match self {
+            Self::ComposeTrs => (1, QUATS),
+            Self::TransformPoints => (1, VEC3S),
+            Self::MulMat4s => (0, MAT4S),
+            Self::FromEuler => (0, VEC3S),
+            Self::MulQuats
+            | Self::HamiltonQuats
+            | Self::SlerpQuats
+            | Self::SlerpQuatsEach
+            | Self::RotateVec3s
+            | Self::ToEuler
+            | Self::NormalizeQuats => (0, QUATS),
+        }
+    }
+
+    /// The element count for slices of these lengths (same order as [`Kernel::strides`]), or
+    /// the error the kernel itself returns for them (same variant, same arg name, same
+    /// message).
+    ///
+    /// Checked in a fixed order: a fixed-size argument first, then the argument the count is
+    /// read from (its length must be a multiple of its stride), then the others in parameter
+    /// order (each must hold exactly `n` elements). Never panics, whatever the lengths.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::WrongLength`] for a fixed-size argument that is not 16 floats, or a slice
+    ///   that does not hold exactly `n` elements.
+    /// - [`Error::OutOfRange`] naming the argument the count is read from, when its length is
+    ///   not a multiple of its stride.
+    /// - [`Error::OutOfRange`] (`lens`) when `lens` does not have one entry per slice
+    ///   argument.
+    ///
+    /// ```
+    /// use nodrift::batch::Kernel;
+    /// use nodrift::Error;
+    /// assert_eq!(Kernel::TransformPoints.count(&[16, 30, 30]), Ok(10));
+    /// assert!(matches!(Kernel::MulQuats.count(&[6, 6, 6]), Err(Error::OutOfRange { arg: "a", .. })));
+    /// assert!(matches!(Kernel::MulQuats.count(&[4, 4]), Err(Error::OutOfRange { arg: "lens", .. })));
+    /// ```
+    pub fn count(self, lens: &[usize]) -> Result<usize> {
+        let strides = self.strides();
+        let args = self.args();
+        if lens.len() != strides.len() {
+            return Err(Error::OutOfRange {
+                arg: "lens",
+                expected: "one length per slice argument",
+            });
+        }
+        // Fixed-size arguments first: their check does not depend on the count.
+        for ((&len, &stride), &arg) in lens.iter().zip(strides).zip(args) {
+            if stride == 0 && len != FIXED {
+                return Err(Error::WrongLength {
+                    arg,
+                    expected: FIXED,
+                    given: len,
+                });
+            }
+        }
+        let (lead, what) = self.counted();
+        let (len, stride) = (lens[lead], strides[lead]);
+        if !len.is_multiple_of(stride) {
+            return Err(Error::OutOfRange {
+                arg: args[lead],
+                expected: what,
+            });
+        }
+        let n = len / stride;
+        for (i, ((&len, &stride), &arg)) in lens.iter().zip(strides).zip(args).enumerate() {
+            if i == lead || stride == 0 {
+                continue;
+            }
+            // Saturating: `n` elements of a wider stride than the counted one need not fit in
+            // usize, and then no slice has that length, so the error stays right.
+            let expected = n.saturating_mul(stride);
+            if len != expected {
+                return Err(Error::WrongLength {
+                    arg,
+                    expected,
+                    given: len,
+                });
+            }
+        }
+        Ok(n)
+    }
+}
 
 #[inline]
 fn quat(c: &[f32; 4]) -> Quat {
@@ -122,6 +283,19 @@ fn qmul(a: &[f32; 4], b: &[f32; 4]) -> [f32; 4] {
     ]
 }
 
+/// `q / |q|` in f32, or `q` itself when `|q|²` is zero or not finite: `1 / sqrt(0)` is
+/// infinite and `0 * inf` NaN, so a zero product stays zero rather than turning into NaN.
+#[inline(always)]
+fn renormalize(q: [f32; 4]) -> [f32; 4] {
+    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    if n2 > 0.0 && n2.is_finite() {
+        let inv = 1.0 / n2.sqrt();
+        [q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv]
+    } else {
+        q
+    }
+}
+
 /// `q v q^-1` for a unit `q`: `v (w² - |b|²) + 2 (v · b) b + 2 w (b × v)`.
 #[inline(always)]
 fn qrotate(q: &[f32; 4], v: &[f32; 3]) -> [f32; 3] {
@@ -168,10 +342,7 @@ pub fn compose_trs(
     scales: &[f32],
     out: &mut [f32],
 ) -> Result<()> {
-    let n = count("rotations", rotations, 4, QUATS)?;
-    expect("translations", translations, n, 3)?;
-    expect("scales", scales, n, 3)?;
-    expect("out", out, n, 16)?;
+    Kernel::ComposeTrs.count(&[translations.len(), rotations.len(), scales.len(), out.len()])?;
     let (t, _) = translations.as_chunks::<3>();
     let (r, _) = rotations.as_chunks::<4>();
     let (s, _) = scales.as_chunks::<3>();
@@ -182,19 +353,43 @@ pub fn compose_trs(
     Ok(())
 }
 
-/// Multiplies `n` pairs of quaternions: `out[i] = a[i] * b[i]` (apply `b[i]` first, then
-/// `a[i]`, as `Quat * Quat` in glam and `multiplyQuaternions(a, b)` in three.js).
+/// Multiplies `n` pairs of rotations, drift-free: `out[i] = a[i] * b[i]` (apply `b[i]` first,
+/// then `a[i]`, as `Quat * Quat` in glam and `multiplyQuaternions(a, b)` in three.js),
+/// renormalized.
 ///
-/// `n` is `a.len() / 4`; `b` and `out` must hold `4 n` floats. The products are not
-/// renormalized (one product of unit quaternions is unit to within a few ulp).
+/// The f32 Hamilton product of [`hamilton_quats`], then multiplied by `1 / sqrt(|p|²)` in f32,
+/// as [`quat::mul`] does one at a time (in f64 there): chained frame after frame, `|q|` stays
+/// within 1e-6 of 1 (10^6 products), where the raw product random-walks away from it. A
+/// product of zero or non-finite length is left as it is (zero stays zero: no NaN from finite
+/// input).
+///
+/// `n` is `a.len() / 4`; `b` and `out` must hold `4 n` floats.
 ///
 /// # Errors
 ///
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn mul_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("a", a, 4, QUATS)?;
-    expect("b", b, n, 4)?;
-    expect("out", out, n, 4)?;
+    Kernel::MulQuats.count(&[a.len(), b.len(), out.len()])?;
+    let (a, _) = a.as_chunks::<4>();
+    let (b, _) = b.as_chunks::<4>();
+    let (o, _) = out.as_chunks_mut::<4>();
+    for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
+        *o = renormalize(qmul(a, b));
+    }
+    Ok(())
+}
+
+/// Hamilton products of `n` pairs of quaternions: `out[i] = a[i] * b[i]`, exactly the f32
+/// product, not renormalized (as [`quat::hamilton`] one at a time). One product of unit
+/// quaternions is unit to within a few ulp; to chain rotations, use [`mul_quats`].
+///
+/// `n` is `a.len() / 4`; `b` and `out` must hold `4 n` floats.
+///
+/// # Errors
+///
+/// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
+pub fn hamilton_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
+    Kernel::HamiltonQuats.count(&[a.len(), b.len(), out.len()])?;
     let (a, _) = a.as_chunks::<4>();
     let (b, _) = b.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<4>();
@@ -214,9 +409,7 @@ pub fn mul_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
 ///
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn mul_mat4s(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("a", a, 16, MAT4S)?;
-    expect("b", b, n, 16)?;
-    expect("out", out, n, 16)?;
+    Kernel::MulMat4s.count(&[a.len(), b.len(), out.len()])?;
     let (a, _) = a.as_chunks::<16>();
     let (b, _) = b.as_chunks::<16>();
     let (o, _) = out.as_chunks_mut::<16>();
@@ -246,9 +439,7 @@ pub fn mul_mat4s(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
 /// error of [`interp::slerp`] for the first pair it rejects (non-finite `t` or element, zero
 /// quaternion), with `out` holding the results before it.
 pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> {
-    let n = count("a", a, 4, QUATS)?;
-    expect("b", b, n, 4)?;
-    expect("out", out, n, 4)?;
+    Kernel::SlerpQuats.count(&[a.len(), b.len(), out.len()])?;
     if !t.is_finite() {
         return Err(Error::NonFinite { arg: "t" });
     }
@@ -273,7 +464,7 @@ pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> 
         for k in 0..4 {
             o[k] = match finish(pairs[k], wa[k], wb[k]) {
                 Some(q) => q,
-                None => interp::slerp(quat(&a[k]), quat(&b[k]), t)?.to_array(),
+                None => interp::slerp_exact(quat(&a[k]), quat(&b[k]), t)?.to_array(),
             };
         }
     }
@@ -285,7 +476,7 @@ pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> 
         let (wa, wb) = w.eval(p.map_or(0.0, |p| p.2));
         *o = match finish(p, wa, wb) {
             Some(q) => q,
-            None => interp::slerp(quat(a), quat(b), t)?.to_array(),
+            None => interp::slerp_exact(quat(a), quat(b), t)?.to_array(),
         };
     }
     Ok(())
@@ -299,10 +490,7 @@ pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> 
 ///
 /// As [`slerp_quats`].
 pub fn slerp_quats_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("a", a, 4, QUATS)?;
-    expect("b", b, n, 4)?;
-    expect("t", t, n, 1)?;
-    expect("out", out, n, 4)?;
+    Kernel::SlerpQuatsEach.count(&[a.len(), b.len(), t.len(), out.len()])?;
     let (a, _) = a.as_chunks::<4>();
     let (b, _) = b.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<4>();
@@ -314,7 +502,7 @@ pub fn slerp_quats_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Res
         let (wa, wb) = Weights::new(*t).eval(p.map_or(0.0, |p| p.2));
         *o = match finish(p, wa, wb) {
             Some(q) => q,
-            None => interp::slerp(quat(a), quat(b), *t)?.to_array(),
+            None => interp::slerp_exact(quat(a), quat(b), *t)?.to_array(),
         };
     }
     Ok(())
@@ -458,6 +646,23 @@ fn prepare(a: &[f32; 4], b: &[f32; 4]) -> Option<Prepared> {
     Some((a, b, x.clamp(0.0, 1.0) - 1.0))
 }
 
+/// One slerp by the polynomial weights, or `None` when this path cannot take it (`t` outside
+/// `[0, 1]`, zero, huge or non-finite inputs): the caller then uses [`interp::slerp_exact`].
+#[inline]
+pub(crate) fn slerp_one(a: Quat, b: Quat, t: f32) -> Option<Quat> {
+    let (a, b, xm1) = prepare(&a.to_array(), &b.to_array())?;
+    let (wa, wb) = Weights::new(t).eval(xm1);
+    // Normalized in f64, not f32 as in the kernels: a single value is held to |q| - 1 within
+    // 1e-7 (the value API's promise); f32 normalization leaves up to about 1.2e-7.
+    let q = glam::DVec4::from_array(core::array::from_fn(|i| f64::from(a[i] * wa + b[i] * wb)));
+    let len = q.length();
+    if len.is_finite() && len > 0.5 {
+        Some(Quat::from_vec4((q / len).as_vec4()))
+    } else {
+        None
+    }
+}
+
 /// `normalize(wa a + wb b)`, or `None` if anything went wrong (then the f64 slerp decides).
 fn finish(pair: Option<Prepared>, wa: f32, wb: f32) -> Option<[f32; 4]> {
     let (a, b, _) = pair?;
@@ -489,16 +694,9 @@ fn finish(pair: Option<Prepared>, wa: f32, wb: f32) -> Option<[f32; 4]> {
 /// [`Error::WrongLength`] for `matrix`, [`Error::OutOfRange`] or [`Error::WrongLength`] naming
 /// the slice that does not fit.
 pub fn transform_points(matrix: &[f32], points: &[f32], out: &mut [f32]) -> Result<()> {
-    let Ok(m) = <&[f32; 16]>::try_from(matrix) else {
-        return Err(Error::WrongLength {
-            arg: "matrix",
-            expected: 16,
-            given: matrix.len(),
-        });
-    };
-    let n = count("points", points, 3, VEC3S)?;
-    expect("out", out, n, 3)?;
-    let m = Mat4::from_cols_array(m);
+    Kernel::TransformPoints.count(&[matrix.len(), points.len(), out.len()])?;
+    // `count` checked that `matrix` is exactly 16 floats, so this does not panic.
+    let m = Mat4::from_cols_slice(matrix);
     let affine = m.row(3) == glam::Vec4::W;
     let (p, _) = points.as_chunks::<3>();
     let (o, _) = out.as_chunks_mut::<3>();
@@ -523,9 +721,7 @@ pub fn transform_points(matrix: &[f32], points: &[f32], out: &mut [f32]) -> Resu
 ///
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn rotate_vec3s(rotations: &[f32], vectors: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("rotations", rotations, 4, QUATS)?;
-    expect("vectors", vectors, n, 3)?;
-    expect("out", out, n, 3)?;
+    Kernel::RotateVec3s.count(&[rotations.len(), vectors.len(), out.len()])?;
     let (r, _) = rotations.as_chunks::<4>();
     let (v, _) = vectors.as_chunks::<3>();
     let (o, _) = out.as_chunks_mut::<3>();
@@ -544,8 +740,7 @@ pub fn rotate_vec3s(rotations: &[f32], vectors: &[f32], out: &mut [f32]) -> Resu
 ///
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn from_euler(order: EulerOrder, angles: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("angles", angles, 3, VEC3S)?;
-    expect("out", out, n, 4)?;
+    Kernel::FromEuler.count(&[angles.len(), out.len()])?;
     let (a, _) = angles.as_chunks::<3>();
     let (o, _) = out.as_chunks_mut::<4>();
     for (o, a) in o.iter_mut().zip(a) {
@@ -565,8 +760,7 @@ pub fn from_euler(order: EulerOrder, angles: &[f32], out: &mut [f32]) -> Result<
 /// error of [`euler::to_euler`] for the first quaternion it rejects (say, one of zero
 /// length); `out` then holds the angles of the elements before it.
 pub fn to_euler(order: EulerOrder, quats: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("quats", quats, 4, QUATS)?;
-    expect("out", out, n, 3)?;
+    Kernel::ToEuler.count(&[quats.len(), out.len()])?;
     let (q, _) = quats.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<3>();
     for (o, q) in o.iter_mut().zip(q) {
@@ -587,8 +781,7 @@ pub fn to_euler(order: EulerOrder, quats: &[f32], out: &mut [f32]) -> Result<()>
 /// [`Error::ZeroLength`] (`quats`) / [`Error::NonFinite`] (`quats`) for the first element
 /// of zero or non-finite length; `out` then holds the elements before it.
 pub fn normalize_quats(quats: &[f32], out: &mut [f32]) -> Result<()> {
-    let n = count("quats", quats, 4, QUATS)?;
-    expect("out", out, n, 4)?;
+    Kernel::NormalizeQuats.count(&[quats.len(), out.len()])?;
     let (q, _) = quats.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<4>();
     for (o, q) in o.iter_mut().zip(q) {

@@ -143,6 +143,48 @@ pub enum RotationSource {
     IncrementalProduct,
 }
 
+impl RotationSource {
+    /// All sources, in declaration order.
+    pub const ALL: [Self; 3] = [
+        Self::FreshFromAngle,
+        Self::FreshFromAngleF64,
+        Self::IncrementalProduct,
+    ];
+
+    /// The source's name, as command lines and URLs spell it: `"fresh"`, `"fresh_f64"` or
+    /// `"incremental"`.
+    #[inline]
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::FreshFromAngle => "fresh",
+            Self::FreshFromAngleF64 => "fresh_f64",
+            Self::IncrementalProduct => "incremental",
+        }
+    }
+}
+
+impl fmt::Display for RotationSource {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for RotationSource {
+    type Err = Error;
+
+    /// Parses a [`RotationSource::name`].
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|src| src.name() == s)
+            .ok_or(Error::OutOfRange {
+                arg: "source",
+                expected: "one of fresh, fresh_f64, incremental",
+            })
+    }
+}
+
 /// The experiment's settings. [`Params::default`] reproduces the seed's table.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
@@ -310,7 +352,13 @@ impl Simulator {
             return Err(Error::ZeroLength { arg: "axis" });
         }
         let axis_f64 = a.map(|c| c / len);
-        let axis = params.axis.normalize();
+        // As an engine normalizes it, in f32, so that FreshFromAngle keeps the engine's rounding.
+        // Where f32 cannot (a denormal axis, whose squared length underflows to 0, or a huge
+        // one, whose squared length overflows), the f64 direction rounded once: the same as the
+        // f32 normalization of a normal-sized axis along it, to within rounding.
+        let axis = params.axis.try_normalize().unwrap_or_else(|| {
+            Vec3::new(axis_f64[0] as f32, axis_f64[1] as f32, axis_f64[2] as f32)
+        });
         let step = f64::from(params.angle_per_frame);
         let step_quat = match params.source {
             RotationSource::FreshFromAngleF64 => quat_f64(axis_f64, step),

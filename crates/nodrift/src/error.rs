@@ -56,9 +56,41 @@ pub enum Error {
         /// The length that was given.
         given: usize,
     },
+    /// An allocation failed (the JS bindings report this when wasm memory cannot grow).
+    OutOfMemory {
+        /// How many bytes were requested.
+        bytes: usize,
+    },
 }
 
 impl Error {
+    /// A stable, machine-readable code for the kind of error, such as `"NON_FINITE"`.
+    ///
+    /// Messages are for people and may be reworded; codes are for programs (the JS bindings
+    /// set them as the thrown error's `code`) and do not change once published.
+    ///
+    /// ```
+    /// use nodrift::Error;
+    /// assert_eq!(Error::ZeroLength { arg: "axis" }.code(), "ZERO_LENGTH");
+    /// assert_eq!(Error::ProjectiveMatrix.code(), "PROJECTIVE");
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn code(&self) -> &'static str {
+        match self {
+            Self::NonFinite { .. } => "NON_FINITE",
+            Self::ZeroLength { .. } => "ZERO_LENGTH",
+            Self::UnknownEulerOrder { .. } => "UNKNOWN_EULER_ORDER",
+            Self::SingularMatrix { .. } => "SINGULAR",
+            Self::Reflection { .. } => "REFLECTION",
+            Self::ProjectiveMatrix => "PROJECTIVE",
+            Self::ShearedMatrix { .. } => "SHEAR",
+            Self::OutOfRange { .. } => "OUT_OF_RANGE",
+            Self::WrongLength { .. } => "WRONG_LENGTH",
+            Self::OutOfMemory { .. } => "OUT_OF_MEMORY",
+        }
+    }
+
     /// Writes the message, with the numbers it contains formatted by `number`.
     ///
     /// [`Display`](fmt::Display) formats them with Rust's `{:e}`. The wasm bindings pass
@@ -104,6 +136,9 @@ impl Error {
             Self::WrongLength { arg, expected, given } => {
                 write!(out, "`{arg}` has length {given}, expected {expected}")
             }
+            Self::OutOfMemory { bytes } => {
+                write!(out, "out of memory: could not allocate {bytes} bytes")
+            }
         }
     }
 }
@@ -118,3 +153,91 @@ impl std::error::Error for Error {}
 
 /// The result type of fallible nodrift operations.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One value of every variant, in declaration order.
+    fn one_of_each() -> Vec<Error> {
+        vec![
+            Error::NonFinite { arg: "a" },
+            Error::ZeroLength { arg: "a" },
+            Error::UnknownEulerOrder {
+                given: "ABC".into(),
+            },
+            Error::SingularMatrix { determinant: 0.0 },
+            Error::Reflection { determinant: -1.0 },
+            Error::ProjectiveMatrix,
+            Error::ShearedMatrix { shear: 0.5 },
+            Error::OutOfRange {
+                arg: "a",
+                expected: "b",
+            },
+            Error::WrongLength {
+                arg: "a",
+                expected: 2,
+                given: 1,
+            },
+            Error::OutOfMemory { bytes: 1 << 20 },
+        ]
+    }
+
+    /// The position of `e`'s variant in the declaration; exhaustive, so a new variant does not
+    /// compile until it is numbered here, and then the test fails until `one_of_each` has it.
+    fn variant_index(e: &Error) -> usize {
+        match e {
+            Error::NonFinite { .. } => 0,
+            Error::ZeroLength { .. } => 1,
+            Error::UnknownEulerOrder { .. } => 2,
+            Error::SingularMatrix { .. } => 3,
+            Error::Reflection { .. } => 4,
+            Error::ProjectiveMatrix => 5,
+            Error::ShearedMatrix { .. } => 6,
+            Error::OutOfRange { .. } => 7,
+            Error::WrongLength { .. } => 8,
+            Error::OutOfMemory { .. } => 9,
+        }
+    }
+
+    #[cfg_attr(not(target_family = "wasm"), test)]
+    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    fn every_variant_has_a_distinct_stable_code() {
+        let all = one_of_each();
+        let indices: Vec<usize> = all.iter().map(variant_index).collect();
+        assert_eq!(indices, (0..=9).collect::<Vec<_>>(), "one of each variant");
+        let codes: Vec<&str> = all.iter().map(Error::code).collect();
+        // Published: the JS bindings and their users match on these strings.
+        assert_eq!(
+            codes,
+            [
+                "NON_FINITE",
+                "ZERO_LENGTH",
+                "UNKNOWN_EULER_ORDER",
+                "SINGULAR",
+                "REFLECTION",
+                "PROJECTIVE",
+                "SHEAR",
+                "OUT_OF_RANGE",
+                "WRONG_LENGTH",
+                "OUT_OF_MEMORY",
+            ]
+        );
+        for (i, c) in codes.iter().enumerate() {
+            assert!(!codes[..i].contains(c), "{c} twice");
+            assert!(
+                c.bytes().all(|b| b.is_ascii_uppercase() || b == b'_'),
+                "{c}"
+            );
+        }
+    }
+
+    #[cfg_attr(not(target_family = "wasm"), test)]
+    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    fn out_of_memory_says_how_much() {
+        assert_eq!(
+            Error::OutOfMemory { bytes: 1_048_576 }.to_string(),
+            "out of memory: could not allocate 1048576 bytes"
+        );
+    }
+}

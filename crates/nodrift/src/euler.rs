@@ -21,6 +21,8 @@
 use core::fmt;
 use core::str::FromStr;
 
+use crate::fmath::atan2;
+
 use glam::{DQuat, Quat};
 
 use crate::error::{Error, Result};
@@ -251,7 +253,7 @@ pub fn try_from_euler(order: EulerOrder, a: f32, b: f32, c: f32) -> Result<Quat>
 
 fn from_euler_f64(order: EulerOrder, angles: [f64; 3]) -> DQuat {
     let elementary = |axis: Axis, angle: f64| {
-        let (s, c) = (angle * 0.5).sin_cos();
+        let (s, c) = crate::fmath::sin_cos(angle * 0.5);
         let mut v = [0.0; 3];
         v[axis.index()] = s;
         DQuat::from_xyzw(v[0], v[1], v[2], c)
@@ -320,11 +322,13 @@ fn permuted(order: EulerOrder, q: DQuat) -> ([f64; 4], bool, f64) {
 fn to_euler_f64(order: EulerOrder, q: DQuat) -> [f64; 3] {
     use core::f64::consts::{FRAC_PI_2, PI};
     let ([a, b, c, d], proper, sign) = permuted(order, q);
-    let ab = a.hypot(b);
-    let cd = c.hypot(d);
-    let mut middle = 2.0 * cd.atan2(ab);
-    let half_sum = b.atan2(a);
-    let half_diff = d.atan2(c);
+    // a..d come from f32 components, so their squares can neither overflow nor underflow in
+    // f64: a plain square root is as good as `hypot` here, and inline.
+    let ab = (a * a + b * b).sqrt();
+    let cd = (c * c + d * d).sqrt();
+    let mut middle = 2.0 * atan2(cd, ab);
+    let half_sum = atan2(b, a);
+    let half_diff = atan2(d, c);
     // Only at the singularity exactly is one of the pairs zero: then its atan2 is meaningless,
     // only the other combination of the outer angles is defined, and it all goes into the angle
     // that ends up first. Anywhere else both atan2 are accurate in f64.
@@ -374,9 +378,9 @@ fn to_euler_f64(order: EulerOrder, q: DQuat) -> [f64; 3] {
 pub fn gimbal_lock_distance(order: EulerOrder, q: Quat) -> Result<f32> {
     let q = unit_f64(q, "q")?;
     let ([a, b, c, d], _, _) = permuted(order, q);
-    let ab = a.hypot(b);
-    let cd = c.hypot(d);
-    Ok((2.0 * ab.min(cd).atan2(ab.max(cd))) as f32)
+    let ab = (a * a + b * b).sqrt();
+    let cd = (c * c + d * d).sqrt();
+    Ok((2.0 * atan2(ab.min(cd), ab.max(cd))) as f32)
 }
 
 /// Whether `q`, written as Euler angles in `order`, is at gimbal lock: the middle angle within

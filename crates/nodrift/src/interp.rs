@@ -7,6 +7,7 @@
 //! nearly opposite; the usual `acos(dot)` loses half its digits at both ends, which is why
 //! gl-matrix, three.js and glam switch to a lerp fallback there.
 
+use crate::fmath::{atan2, sin_cos};
 use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 
 use crate::error::{Error, Result};
@@ -32,6 +33,21 @@ use crate::quat::{canonical_f64, unit_f64};
 /// # Ok::<(), nodrift::Error>(())
 /// ```
 pub fn slerp(a: Quat, b: Quat, t: f32) -> Result<Quat> {
+    // For t in [0, 1] the batch kernel's polynomial weights (within 3e-7 rad of exact, about
+    // 5x faster than the trigonometry in wasm); anything it cannot take goes the exact way.
+    if let Some(q) = crate::batch::slerp_one(a, b, t) {
+        return Ok(q);
+    }
+    slerp_exact(a, b, t)
+}
+
+/// [`slerp`] computed in f64 with trigonometry and rounded once: the reference the
+/// polynomial path of [`slerp`] and the batch kernels are measured against.
+///
+/// # Errors
+///
+/// As [`slerp`].
+pub fn slerp_exact(a: Quat, b: Quat, t: f32) -> Result<Quat> {
     let (a, b, t) = inputs(a, b, t)?;
     let b = if a.dot(b) < 0.0 { -b } else { b };
     Ok(slerp_f64(a, b, t).as_quat())
@@ -72,14 +88,14 @@ fn slerp_f64(a: DQuat, b: DQuat, t: f64) -> DQuat {
     if sum < 1e-12 {
         // b == -a: every great circle through a reaches b; take the one through a * k.
         let p = a * DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0);
-        let (st, ct) = (t * core::f64::consts::PI).sin_cos();
+        let (st, ct) = sin_cos(t * core::f64::consts::PI);
         return (a * ct + p * st).normalize();
     }
     // The 4D angle between a and b, and its sine without cancellation near 0 and pi.
-    let half = 2.0 * diff.atan2(sum);
+    let half = 2.0 * atan2(diff, sum);
     let s = 2.0 * diff * sum / (diff * diff + sum * sum);
-    let wa = ((1.0 - t) * half).sin() / s;
-    let wb = (t * half).sin() / s;
+    let wa = sin_cos((1.0 - t) * half).0 / s;
+    let wb = sin_cos(t * half).0 / s;
     (a * wa + b * wb).normalize()
 }
 
@@ -279,7 +295,7 @@ fn log_unit(q: DQuat) -> DVec3 {
     if s == 0.0 {
         return DVec3::ZERO;
     }
-    v * (s.atan2(q.w) / s)
+    v * (atan2(s, q.w) / s)
 }
 
 /// `exp` of a pure quaternion `[v, 0]`: `[v̂ sin |v|, cos |v|]`.
@@ -289,9 +305,9 @@ fn exp_pure(v: DVec3) -> DQuat {
     let k = if theta < 1e-8 {
         1.0
     } else {
-        theta.sin() / theta
+        sin_cos(theta).0 / theta
     };
-    DQuat::from_xyzw(v.x * k, v.y * k, v.z * k, theta.cos())
+    DQuat::from_xyzw(v.x * k, v.y * k, v.z * k, sin_cos(theta).1)
 }
 
 /// `q` or `-q`, whichever lies in the same hemisphere as `reference`.

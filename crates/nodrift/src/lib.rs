@@ -31,6 +31,7 @@ pub mod batch;
 pub mod drift;
 pub mod error;
 pub mod euler;
+mod fmath;
 pub mod interp;
 pub mod matrix;
 pub mod quat;

@@ -23,23 +23,28 @@ use glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use crate::error::{Error, Result};
 
 /// The scale of a 4x4 transform as the seed's `scale(pose)` reads it: the lengths of the three
-/// columns of the upper 3x3, in `f32`.
+/// columns of the upper 3x3, computed in `f64` and rounded once to `f32`.
 ///
+/// In `f64` so that the squares of large entries do not overflow: a column `(3e38, 0, 0)` has
+/// length 3e38, where an `f32` length gives infinity (and tiny columns do not underflow to 0).
+/// A length above `f32::MAX` (only possible when the entries are near it) is still infinite.
 /// Lengths are never negative, so a reflection in the matrix is not visible here.
 ///
 /// ```
-/// use nodrift::glam::{Mat4, Quat, Vec3};
+/// use nodrift::glam::{Mat4, Quat, Vec3, Vec4};
 /// let m = Mat4::from_scale_rotation_translation(Vec3::new(2.0, 3.0, 4.0), Quat::IDENTITY, Vec3::ONE);
 /// assert_eq!(nodrift::matrix::scale_of(&m), Vec3::new(2.0, 3.0, 4.0));
+/// let huge = Mat4::from_cols(Vec4::new(3e38, 0.0, 0.0, 0.0), Vec4::Y, Vec4::Z, Vec4::W);
+/// assert_eq!(nodrift::matrix::scale_of(&huge).x, 3e38);
 /// ```
 #[inline]
 #[must_use]
 pub fn scale_of(m: &Mat4) -> Vec3 {
-    Vec3::new(
-        m.x_axis.truncate().length(),
-        m.y_axis.truncate().length(),
-        m.z_axis.truncate().length(),
-    )
+    let len = |c: Vec4| {
+        let v = to_f64(c.truncate());
+        dot(v, v).sqrt() as f32
+    };
+    Vec3::new(len(m.x_axis), len(m.y_axis), len(m.z_axis))
 }
 
 /// How far the upper 3x3 of `m` is from rotation times scale: the largest |cos| of the angle
@@ -93,7 +98,8 @@ pub(crate) fn orthogonality_error_f64(m: &Mat3) -> f64 {
 /// drops a reflection, since column lengths are positive. Kept, clearly named, for comparison;
 /// use [`crate::trs::Trs::set_rotation`] instead.
 ///
-/// Never panics; non-finite input gives non-finite output.
+/// Never panics; non-finite input gives non-finite output. Finite input gives finite output
+/// as long as the column lengths fit in `f32` (see [`scale_of`]), for a unit `rotation`.
 ///
 /// ```
 /// use nodrift::glam::{Mat4, Quat, Vec3};

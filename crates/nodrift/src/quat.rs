@@ -9,9 +9,9 @@
 //! | seed, Table 1 | here |
 //! | --- | --- |
 //! | addition `q + q'` | [`add`] (glam's `+`) |
-//! | multiplication `q q'` | [`mul`] (the Hamilton product) and [`compose`] (renormalized) |
+//! | multiplication `q q'` | [`mul`] (renormalized, for rotations) and [`hamilton`] (the raw product) |
 //! | conjugate `q*` | [`conjugate`] |
-//! | norm `N(q) = w² + x² + y² + z²` | [`norm`] |
+//! | norm `N(q) = w² + x² + y² + z²` | [`norm`]; [`length`] and [`dot`] in f64 |
 //! | inverse `q* / N(q)` | [`inverse`] |
 //! | unit quaternion | [`normalize`], [`is_unit`] |
 //! | identity `[1, (0, 0, 0)]` | [`IDENTITY`] |
@@ -22,6 +22,7 @@
 //! Inside, conversions compute in `f64` from the `f32` inputs and round once at the end: it costs
 //! a few nanoseconds and removes the error that f32 intermediates add.
 
+use crate::fmath::{atan2, sin_cos};
 use glam::{DMat3, DQuat, DVec3, Mat3, Mat4, Quat, Vec3, Vec4};
 
 use crate::error::{Error, Result};
@@ -41,19 +42,22 @@ pub fn add(q: Quat, r: Quat) -> Quat {
 
 /// The Hamilton product `q r` (Table 1): first `r`, then `q`, when both are rotations.
 ///
-/// Not renormalized, so that it is the exact algebraic product of any two quaternions. To chain
-/// rotations frame after frame without drift, use [`compose`].
+/// The exact algebraic product of any two quaternions (glam's `q * r`), not renormalized: the
+/// product of two unit quaternions comes out unit only to within a few f32 rounding steps, and
+/// chained frame after frame `|q|` random-walks away from 1. To chain rotations, use [`mul`].
 #[inline]
 #[must_use]
-pub fn mul(q: Quat, r: Quat) -> Quat {
+pub fn hamilton(q: Quat, r: Quat) -> Quat {
     q * r
 }
 
-/// Composes two rotations: the unit quaternion of `q r` (first `r`, then `q`).
+/// The product of two rotations, drift-free: the unit quaternion of `q r` (first `r`, then
+/// `q`). 10^6 chained calls keep `||q| - 1| <= 1e-6`.
 ///
 /// The product of two unit quaternions is unit in exact arithmetic, but each f32 product adds
 /// rounding error and `|q|` random-walks away from 1 (about 3e-3 after 10^6 products in
-/// gl-matrix and glam). Renormalizing each product keeps it within 1e-7.
+/// gl-matrix and glam). Renormalizing each product keeps it within 1e-7. For the raw algebraic
+/// product, use [`hamilton`].
 ///
 /// # Errors
 ///
@@ -64,16 +68,84 @@ pub fn mul(q: Quat, r: Quat) -> Quat {
 /// let step = Quat::from_rotation_y(0.001);
 /// let mut q = Quat::IDENTITY;
 /// for _ in 0..100_000 {
-///     q = quat::compose(q, step)?;
+///     q = quat::mul(q, step)?;
 /// }
 /// assert!((q.length() - 1.0).abs() < 1e-6);
 /// # Ok::<(), nodrift::Error>(())
 /// ```
 #[inline]
-pub fn compose(q: Quat, r: Quat) -> Result<Quat> {
-    // In f64 from normalized inputs: the product of huge or tiny f32 quaternions still works.
-    let p = unit_f64(q, "q")? * unit_f64(r, "r")?;
-    Ok(p.normalize().as_quat())
+pub fn mul(q: Quat, r: Quat) -> Result<Quat> {
+    check_finite(q, "q")?;
+    check_finite(r, "r")?;
+    // In f64, where the product of any two finite f32 quaternions neither overflows nor
+    // underflows (|q r| = |q| |r| lies within 1e-90 .. 1e77), so one normalization at the end
+    // gives the same rotation as normalizing the inputs first, for a third of the work.
+    // Written out (Table 1) rather than through `DQuat`: this is the hot path of the JS `mul`.
+    let [x0, y0, z0, w0] = q.to_array().map(f64::from);
+    let [x1, y1, z1, w1] = r.to_array().map(f64::from);
+    let x = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
+    let y = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
+    let z = w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1;
+    let w = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1;
+    let n = x * x + y * y + z * z + w * w;
+    // 1 / sqrt(n). For the product of two unit f32 quaternions n is within ~1e-7 of 1, where
+    // one Newton step from 1 is off by (3/8) (n - 1)^2 < 4e-9 relative, far below f32
+    // rounding, and saves a square root and a division (most of the time of this function).
+    let k = if (n - 1.0).abs() < 1e-4 {
+        1.5 - 0.5 * n
+    } else if n > 0.0 {
+        1.0 / n.sqrt()
+    } else {
+        let arg = if q.as_dquat().length() == 0.0 {
+            "q"
+        } else {
+            "r"
+        };
+        return Err(Error::ZeroLength { arg });
+    };
+    #[allow(clippy::cast_possible_truncation)]
+    Ok(Quat::from_xyzw(
+        (x * k) as f32,
+        (y * k) as f32,
+        (z * k) as f32,
+        (w * k) as f32,
+    ))
+}
+
+/// The dot product `a · b = ax bx + ay by + az bz + aw bw`, computed in f64.
+///
+/// In f64 so that it neither overflows nor underflows for any finite f32 inputs: quaternions
+/// with components near `f32::MAX` give a finite (if huge) result, where glam's f32 `dot` gives
+/// infinity. For unit quaternions it is `cos(θ/2)` of the angle `θ` between them, up to sign.
+///
+/// ```
+/// use nodrift::{glam::Quat, quat};
+/// let huge = Quat::from_xyzw(3e38, 0.0, 0.0, 3e38);
+/// assert!(quat::dot(huge, huge).is_finite());
+/// assert_eq!(quat::dot(Quat::IDENTITY, Quat::IDENTITY), 1.0);
+/// ```
+#[inline]
+#[must_use]
+pub fn dot(a: Quat, b: Quat) -> f64 {
+    a.as_dquat().dot(b.as_dquat())
+}
+
+/// The length `|q| = sqrt(N(q))`, computed in f64.
+///
+/// In f64 so that huge quaternions (components near `f32::MAX`, whose squares overflow f32)
+/// and tiny ones (denormal components, whose squares underflow to zero in f32) get their true
+/// length.
+///
+/// ```
+/// use nodrift::{glam::Quat, quat};
+/// let huge = Quat::from_xyzw(3e38, 0.0, 0.0, 3e38);
+/// assert!((quat::length(huge) / (f64::from(huge.x) * 2f64.sqrt()) - 1.0).abs() < 1e-15);
+/// assert!(quat::length(Quat::from_xyzw(0.0, 1e-45, 0.0, 0.0)) > 0.0);
+/// ```
+#[inline]
+#[must_use]
+pub fn length(q: Quat) -> f64 {
+    q.as_dquat().length()
 }
 
 /// The conjugate `q* = [-x, -y, -z, w]` (Table 1); the inverse of a unit quaternion.
@@ -172,7 +244,7 @@ pub fn from_axis_angle(axis: Vec3, angle: f32) -> Result<Quat> {
     if len == 0.0 {
         return Err(Error::ZeroLength { arg: "axis" });
     }
-    let (s, c) = (f64::from(angle) * 0.5).sin_cos();
+    let (s, c) = sin_cos(f64::from(angle) * 0.5);
     let v = a * (s / len);
     Ok(DQuat::from_xyzw(v.x, v.y, v.z, c).as_quat())
 }
@@ -193,7 +265,7 @@ pub fn to_axis_angle(q: Quat) -> Result<(Vec3, f32)> {
     if s == 0.0 {
         return Ok((Vec3::X, 0.0));
     }
-    let angle = 2.0 * s.atan2(d.w);
+    let angle = 2.0 * atan2(s, d.w);
     Ok(((v / s).as_vec3(), angle as f32))
 }
 
@@ -298,7 +370,7 @@ pub fn angle_between(a: Quat, b: Quat) -> Result<f32> {
 pub(crate) fn angle_between_f64(a: DQuat, b: DQuat) -> f64 {
     let d = a.conjugate() * b;
     let v = DVec3::new(d.x, d.y, d.z).length();
-    2.0 * v.atan2(d.w.abs())
+    2.0 * atan2(v, d.w.abs())
 }
 
 /// Shepperd's method on an orthonormal f64 matrix; returns a unit quaternion with `w >= 0`.
@@ -370,4 +442,68 @@ pub(crate) fn canonical_f64(q: Quat, arg: &'static str) -> Result<DQuat> {
 #[inline]
 pub(crate) fn unit(q: Quat, arg: &'static str) -> Result<Quat> {
     Ok(unit_f64(q, arg)?.as_quat())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg_attr(not(target_family = "wasm"), test)]
+    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    fn dot_and_length_are_f64_and_finite_for_huge_and_tiny_inputs() {
+        let (a, b) = (
+            Quat::from_xyzw(0.1, 0.2, 0.3, 0.9),
+            Quat::from_xyzw(-0.4, 0.5, 0.1, 0.7),
+        );
+        let exact = [(0.1f32, -0.4f32), (0.2, 0.5), (0.3, 0.1), (0.9, 0.7)]
+            .map(|(x, y)| f64::from(x) * f64::from(y))
+            .iter()
+            .sum::<f64>();
+        assert!((dot(a, b) - exact).abs() < 1e-15);
+        assert!((length(a) - dot(a, a).sqrt()).abs() < 1e-15);
+        assert_eq!(length(Quat::IDENTITY), 1.0);
+        assert_eq!(length(Quat::from_xyzw(0.0, 3.0, 0.0, 4.0)), 5.0);
+        assert_eq!(length(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)), 0.0);
+
+        // Squares of 3e38 overflow f32 (glam gives infinity) but not f64.
+        let huge = Quat::from_xyzw(3e38, -3e38, 3e38, 3e38);
+        assert!(huge.length().is_infinite() && huge.dot(huge).is_infinite());
+        let h = f64::from(huge.x);
+        assert!(dot(huge, huge).is_finite());
+        assert!((dot(huge, huge) / (4.0 * h * h) - 1.0).abs() < 1e-15);
+        assert!((length(huge) / (2.0 * h) - 1.0).abs() < 1e-15);
+        assert!(dot(huge, -huge) < 0.0);
+
+        // Denormal components square to zero in f32, not in f64.
+        let tiny = Quat::from_xyzw(0.0, 1e-45, 0.0, 0.0);
+        assert_eq!(tiny.length(), 0.0);
+        assert!((length(tiny) - f64::from(tiny.y)).abs() <= f64::from(tiny.y) * 1e-15);
+        assert!(dot(tiny, tiny) > 0.0);
+
+        // NaN in, NaN out: these are measurements, not validated operations.
+        assert!(length(Quat::NAN).is_nan() && dot(Quat::NAN, a).is_nan());
+    }
+
+    #[cfg_attr(not(target_family = "wasm"), test)]
+    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    fn hamilton_is_raw_and_mul_is_renormalized() {
+        let (a, b) = (
+            Quat::from_xyzw(0.2, 0.4, 0.4, 0.8),
+            Quat::from_xyzw(0.0, 0.6, 0.0, 0.8),
+        );
+        assert_eq!(hamilton(a, b), a * b);
+        // Scaled inputs scale the raw product, not the rotation.
+        assert_eq!(hamilton(a * 2.0, b), a * b * 2.0);
+        let m = mul(a * 2.0, b * 3.0);
+        assert!(
+            m.as_ref()
+                .is_ok_and(|q| q.abs_diff_eq((a * b).normalize(), 1e-7)),
+            "{m:?}"
+        );
+        assert_eq!(
+            mul(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), b),
+            Err(Error::ZeroLength { arg: "q" })
+        );
+        assert_eq!(mul(a, Quat::NAN), Err(Error::NonFinite { arg: "r" }));
+    }
 }

@@ -189,8 +189,8 @@ impl Trs {
     /// the world-to-local matrix), and cheaper than a general inverse: one quaternion to matrix,
     /// three reciprocals, and no determinant.
     ///
-    /// A zero scale component has no inverse; the result then holds infinities or NaN (check
-    /// with [`Trs::inverse`] if that can happen). Never panics.
+    /// A zero scale component has no inverse; the result then holds infinities or NaN (use
+    /// [`Trs::try_inverse_matrix`] if that can happen). Never panics.
     ///
     /// ```
     /// use nodrift::glam::{Quat, Vec3};
@@ -224,6 +224,46 @@ impl Trs {
         let t = self.translation;
         let w_axis = Vec4::W - (c0 * t.x + c1 * t.y + c2 * t.z);
         Mat4::from_cols(c0, c1, c2, w_axis)
+    }
+
+    /// [`Trs::inverse_matrix`], checked: the same closed form, bit for bit, or an error when
+    /// there is no inverse or it does not fit in `f32`.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::SingularMatrix`] if a scale component is zero (the determinant carried is
+    ///   `sx * sy * sz`).
+    /// - [`Error::OutOfRange`] (`trs`) if the inverse is not finite: a NaN or infinite
+    ///   component in `self`, a scale so small that its reciprocal overflows (such as 1e-39), or
+    ///   a translation so large against the scale that the inverse's translation overflows.
+    ///
+    /// ```
+    /// use nodrift::glam::{Quat, Vec3};
+    /// use nodrift::{trs::Trs, Error};
+    /// let t = Trs::new(Vec3::X, Quat::from_rotation_z(0.3), Vec3::new(2.0, 0.5, 1.0));
+    /// assert_eq!(t.try_inverse_matrix()?, t.inverse_matrix());
+    /// let flat = Trs::new(Vec3::X, Quat::IDENTITY, Vec3::new(2.0, 0.0, 1.0));
+    /// assert!(matches!(flat.try_inverse_matrix(), Err(Error::SingularMatrix { .. })));
+    /// # Ok::<(), nodrift::Error>(())
+    /// ```
+    pub fn try_inverse_matrix(&self) -> Result<Mat4> {
+        let s = self.scale;
+        if s.cmpeq(Vec3::ZERO).any() {
+            return Err(Error::SingularMatrix {
+                determinant: s.x * s.y * s.z,
+            });
+        }
+        let m = self.inverse_matrix();
+        // Checking the result, not the inputs, catches every overflow the closed form can hit
+        // (reciprocal, translation) with one test, and NaN inputs along with them.
+        if m.is_finite() {
+            Ok(m)
+        } else {
+            Err(Error::OutOfRange {
+                arg: "trs",
+                expected: "a transform whose inverse fits in f32",
+            })
+        }
     }
 
     /// The inverse as a `Trs`, when it is one.

@@ -234,12 +234,12 @@ fn a_million_chained_compositions_stay_unit() {
     let step = quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 0.01).expect("axis");
     let (mut q, mut raw) = (Quat::IDENTITY, Quat::IDENTITY);
     for _ in 0..1_000_000 {
-        q = quat::compose(q, step).expect("unit");
-        raw = quat::mul(raw, step);
+        q = quat::mul(q, step).expect("unit");
+        raw = quat::hamilton(raw, step);
     }
     let drift = (q.length() - 1.0).abs();
     assert!(drift <= 1e-6, "|q| - 1 = {drift:e} after 10^6 compositions");
-    // The unnormalized product is the exact Hamilton product and does drift; compose is the fix.
+    // The unnormalized product is the exact Hamilton product and does drift; `mul` is the fix.
     assert!(
         (raw.length() - 1.0).abs() > drift,
         "raw product did not drift: the test is not testing"

@@ -6,7 +6,7 @@
 #[cfg(target_family = "wasm")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
-use nodrift::batch;
+use nodrift::batch::{self, Kernel};
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat4, Quat, Vec3};
 use nodrift::{Error, interp, quat};
@@ -80,23 +80,43 @@ fn quat_kernels_match_per_element() {
     let ts: Vec<f32> = (0..n).map(|i| i as f32 / n as f32).collect();
 
     let mut out = vec![0.0; 4 * n];
+    batch::hamilton_quats(&fa, &fb, &mut out).unwrap();
+    for i in 0..n {
+        assert_close(
+            &out[4 * i..4 * i + 4],
+            &quat::hamilton(a[i], b[i]).to_array(),
+        );
+    }
+    // The product of rotations is the raw product, renormalized.
     batch::mul_quats(&fa, &fb, &mut out).unwrap();
     for i in 0..n {
-        assert_close(&out[4 * i..4 * i + 4], &quat::mul(a[i], b[i]).to_array());
+        let want = quat::hamilton(a[i], b[i]).normalize();
+        assert_close(&out[4 * i..4 * i + 4], &want.to_array());
+        assert!((quat::length(Quat::from_slice(&out[4 * i..])) - 1.0).abs() < 1e-6);
+    }
+    let scaled: Vec<f32> = fa.iter().map(|v| v * 3.0).collect();
+    batch::mul_quats(&scaled, &fb, &mut out).unwrap();
+    for i in 0..n {
+        let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
+        assert!(quat::angle_between(got, quat::mul(a[i], b[i]).unwrap()).unwrap() < 1e-6);
+        assert!((got.length() - 1.0).abs() < 1e-6);
     }
 
     // The batch slerp evaluates the weights by polynomials: within 1e-6 rad of the f64 slerp.
     batch::slerp_quats(&fa, &fb, 0.3, &mut out).unwrap();
     for i in 0..n {
         let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
-        assert!(quat::angle_between(got, interp::slerp(a[i], b[i], 0.3).unwrap()).unwrap() < 1e-6);
+        assert!(
+            quat::angle_between(got, interp::slerp_exact(a[i], b[i], 0.3).unwrap()).unwrap() < 1e-6
+        );
     }
 
     batch::slerp_quats_each(&fa, &fb, &ts, &mut out).unwrap();
     for i in 0..n {
         let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
         assert!(
-            quat::angle_between(got, interp::slerp(a[i], b[i], ts[i]).unwrap()).unwrap() < 1e-6
+            quat::angle_between(got, interp::slerp_exact(a[i], b[i], ts[i]).unwrap()).unwrap()
+                < 1e-6
         );
     }
 
@@ -120,6 +140,135 @@ fn quat_kernels_match_per_element() {
             "element {i}: {got} vs {expected}"
         );
     }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_million_chained_mul_quats_stay_unit() {
+    let d = quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 0.01)
+        .unwrap()
+        .to_array();
+    let (mut q, mut raw) = ([0.0, 0.0, 0.0, 1.0f32], [0.0, 0.0, 0.0, 1.0f32]);
+    let mut next = [0.0; 4];
+    let mut worst = 0.0f64;
+    for _ in 0..1_000_000 {
+        batch::mul_quats(&q, &d, &mut next).unwrap();
+        q = next;
+        worst = worst.max((quat::length(Quat::from_array(q)) - 1.0).abs());
+        batch::hamilton_quats(&raw, &d, &mut next).unwrap();
+        raw = next;
+    }
+    assert!(
+        worst <= 1e-6,
+        "| |q| - 1 | = {worst:e} within 10^6 products"
+    );
+    let raw_drift = (quat::length(Quat::from_array(raw)) - 1.0).abs();
+    assert!(
+        raw_drift > worst,
+        "the raw product did not drift: {raw_drift:e}"
+    );
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn mul_quats_leaves_zero_and_non_finite_products_as_they_are() {
+    // Products: zero; tiny, with |p|² = 8e-47 underflowing to 0 in f32; infinite (9e76).
+    let a = [
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3e-12, 0.0, 0.0, 0.0, 3e38,
+    ];
+    let b = [
+        0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 3e-12, 0.0, 0.0, 0.0, 3e38,
+    ];
+    let mut out = [7.0; 12];
+    batch::mul_quats(&a, &b, &mut out).unwrap();
+    let mut raw = [7.0; 12];
+    batch::hamilton_quats(&a, &b, &mut raw).unwrap();
+    assert_eq!(raw[7], 3e-12 * 3e-12);
+    assert_eq!(raw[11], f32::INFINITY);
+    // Left as they are, where 1 / sqrt(|p|²) would have made NaN of them.
+    assert_eq!(out, raw);
+    assert!(out.iter().all(|v| !v.is_nan()), "{out:?}");
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn kernel_count_gives_exactly_the_kernels_errors() {
+    /// Runs `kernel` on zero-filled slices of these lengths.
+    fn run(kernel: Kernel, lens: &[usize]) -> nodrift::Result<()> {
+        let mut v: Vec<Vec<f32>> = lens.iter().map(|&n| vec![0.0; n]).collect();
+        // Unit quaternions where the kernels read rotations, so that no value is rejected.
+        for (x, s) in v.iter_mut().zip(kernel.strides()) {
+            if *s == 4 {
+                x.chunks_exact_mut(4).for_each(|q| q[3] = 1.0);
+            }
+        }
+        let (out, ins) = v.split_last_mut().unwrap();
+        let order = EulerOrder::ALL[0];
+        match (kernel, ins) {
+            (Kernel::ComposeTrs, [t, r, s]) => batch::compose_trs(t, r, s, out),
+            (Kernel::MulQuats, [a, b]) => batch::mul_quats(a, b, out),
+            (Kernel::HamiltonQuats, [a, b]) => batch::hamilton_quats(a, b, out),
+            (Kernel::MulMat4s, [a, b]) => batch::mul_mat4s(a, b, out),
+            (Kernel::SlerpQuats, [a, b]) => batch::slerp_quats(a, b, 0.5, out),
+            (Kernel::SlerpQuatsEach, [a, b, t]) => batch::slerp_quats_each(a, b, t, out),
+            (Kernel::TransformPoints, [m, p]) => batch::transform_points(m, p, out),
+            (Kernel::RotateVec3s, [r, v]) => batch::rotate_vec3s(r, v, out),
+            (Kernel::FromEuler, [a]) => batch::from_euler(order, a, out),
+            (Kernel::ToEuler, [q]) => batch::to_euler(order, q, out),
+            (Kernel::NormalizeQuats, [q]) => batch::normalize_quats(q, out),
+            (k, ins) => panic!("{k:?} with {} inputs", ins.len()),
+        }
+    }
+    let mut checked = 0;
+    for kernel in Kernel::ALL {
+        let strides = kernel.strides();
+        assert_eq!(Kernel::ALL.iter().filter(|k| **k == kernel).count(), 1);
+        // Right lengths for n = 0..3, and every single length off by a little.
+        for n in 0..3 {
+            let good: Vec<usize> = strides
+                .iter()
+                .map(|&s| if s == 0 { 16 } else { s * n })
+                .collect();
+            assert_eq!(kernel.count(&good), Ok(n), "{kernel:?} {good:?}");
+            run(kernel, &good).unwrap();
+            for i in 0..good.len() {
+                for delta in [1, 2, 3, 5, 16] {
+                    for len in [good[i] + delta, good[i].saturating_sub(delta)] {
+                        let mut lens = good.clone();
+                        lens[i] = len;
+                        // Same variant, arg and numbers, hence the same message.
+                        let got = kernel.count(&lens).map(|_| ());
+                        assert_eq!(got, run(kernel, &lens), "{kernel:?} {lens:?}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        // A wrong number of lengths is an error, never a panic.
+        for k in [0, strides.len() - 1, strides.len() + 1] {
+            assert_eq!(
+                kernel.count(&vec![0; k]),
+                Err(Error::OutOfRange {
+                    arg: "lens",
+                    expected: "one length per slice argument"
+                })
+            );
+        }
+        // Lengths near usize::MAX neither panic nor overflow.
+        for len in [usize::MAX, usize::MAX - 1, usize::MAX / 3] {
+            let _ = kernel.count(&vec![len; strides.len()]);
+            let mut lens = vec![0; strides.len()];
+            lens[0] = len;
+            let _ = kernel.count(&lens);
+        }
+    }
+    assert!(checked > 500);
+    // The table of strides, as the kernels' docs state it.
+    assert_eq!(Kernel::ComposeTrs.strides(), [3, 4, 3, 16]);
+    assert_eq!(Kernel::SlerpQuatsEach.strides(), [4, 4, 1, 4]);
+    assert_eq!(Kernel::TransformPoints.strides(), [0, 3, 3]);
+    assert_eq!(Kernel::FromEuler.strides(), [3, 4]);
+    assert_eq!(Kernel::ToEuler.strides(), [4, 3]);
 }
 
 #[cfg_attr(not(target_family = "wasm"), test)]
@@ -151,7 +300,7 @@ fn batch_slerp_is_within_1e_6_rad_of_the_f64_slerp_everywhere() {
         batch::slerp_quats(&a, &b, t, &mut out).unwrap();
         for i in 0..a.len() / 4 {
             let got = Quat::from_slice(&out[4 * i..4 * i + 4]);
-            let exact = interp::slerp(
+            let exact = interp::slerp_exact(
                 Quat::from_slice(&a[4 * i..]),
                 Quat::from_slice(&b[4 * i..]),
                 t,
@@ -167,7 +316,7 @@ fn batch_slerp_is_within_1e_6_rad_of_the_f64_slerp_everywhere() {
     assert!(worst < 1e-6, "worst {worst:e} rad");
     // Outside [0, 1] and for zero inputs the f64 path is used.
     batch::slerp_quats(&a[..4], &b[..4], 1.5, &mut out[..4]).unwrap();
-    let exact = interp::slerp(Quat::from_slice(&a), Quat::from_slice(&b), 1.5).unwrap();
+    let exact = interp::slerp_exact(Quat::from_slice(&a), Quat::from_slice(&b), 1.5).unwrap();
     assert!(quat::angle_between(Quat::from_slice(&out), exact).unwrap() < 1e-6);
     let e = batch::slerp_quats(&[0.0; 4], &b[..4], 0.5, &mut out[..4]).unwrap_err();
     assert_eq!(e, Error::ZeroLength { arg: "a" });
@@ -335,4 +484,5 @@ fn wrong_lengths_are_errors_naming_the_argument_and_leave_out_untouched() {
     // Empty batches are fine.
     batch::compose_trs(&[], &[], &[], &mut []).unwrap();
     batch::mul_quats(&[], &[], &mut []).unwrap();
+    batch::hamilton_quats(&[], &[], &mut []).unwrap();
 }

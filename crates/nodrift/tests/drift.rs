@@ -47,8 +47,9 @@ fn naive_reproduces_the_seed() {
     assert!((7.0..14.0).contains(&ratio), "{ratio}");
     assert!(naive.scale_error > 1e-3 && naive.scale_error <= naive.max_scale_error);
     // The exact frames, as the release example prints them. The same numbers natively and in
-    // the browser: the simulator does not depend on the platform's libm or SIMD.
-    let golden = [163, 430, 818, 1724, 3351, 8390, 17134].map(Some);
+    // the browser: the simulator does not depend on the platform's libm or SIMD. (With the
+    // column lengths read in f64 and rounded once, as `matrix::scale_of` does.)
+    let golden = [163, 417, 815, 1717, 3318, 8328, 17040].map(Some);
     assert_eq!(first[..7], golden);
 }
 
@@ -358,6 +359,52 @@ fn strategy_names() {
     ));
 }
 
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn source_names() {
+    let names: Vec<&str> = RotationSource::ALL.iter().map(|s| s.name()).collect();
+    assert_eq!(names, ["fresh", "fresh_f64", "incremental"]);
+    for s in RotationSource::ALL {
+        assert_eq!(s.name().parse::<RotationSource>(), Ok(s));
+        assert_eq!(s.to_string(), s.name());
+    }
+    for bad in ["fresh64", "fresh-f64", "Fresh", ""] {
+        assert_eq!(
+            bad.parse::<RotationSource>(),
+            Err(Error::OutOfRange {
+                arg: "source",
+                expected: "one of fresh, fresh_f64, incremental"
+            }),
+            "{bad:?}"
+        );
+    }
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_denormal_axis_is_a_direction_too() {
+    // 1e-45 squares to 0 in f32: normalized in f32 it was NaN. Its direction is +X.
+    for source in RotationSource::ALL {
+        let params = |axis| Params {
+            axis,
+            source,
+            ..Params::default()
+        };
+        let tiny = run(params(Vec3::new(1e-45, 0.0, 0.0)), 2_000);
+        let unit = run(params(Vec3::X), 2_000);
+        assert_eq!(tiny.strategy_results(), unit.strategy_results(), "{source}");
+        for r in tiny.strategy_results() {
+            assert!(
+                r.matrix.is_finite() && r.max_scale_error.is_finite(),
+                "{source} {r:?}"
+            );
+        }
+        // Huge axes, whose squared length overflows f32, as well.
+        let huge = run(params(Vec3::new(3e38, 0.0, 0.0)), 2_000);
+        assert_eq!(huge.strategy_results(), unit.strategy_results(), "{source}");
+    }
+}
+
 // --- the strategies on a single matrix ---
 
 #[cfg_attr(not(target_family = "wasm"), test)]
@@ -531,6 +578,30 @@ fn strategies_never_panic() {
     assert_eq!(sim.frames_done(), 1000);
 }
 
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn naive_reads_huge_columns_without_overflow() {
+    // The squares of 3e38 overflow f32; the column lengths are taken in f64.
+    let mut m = Mat4::from_cols(
+        Vec4::new(3e38, 0.0, 0.0, 0.0),
+        Vec4::Y,
+        Vec4::new(0.0, 0.0, 2.0, 0.0),
+        Vec4::W,
+    );
+    assert_eq!(matrix::scale_of(&m), Vec3::new(3e38, 1.0, 2.0));
+    let q = Quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0).normalize(), 0.9);
+    matrix::set_rotation_naive(&mut m, q);
+    assert!(m.is_finite(), "{m}");
+    let s = matrix::scale_of(&m);
+    let relative = (s / Vec3::new(3e38, 1.0, 2.0) - Vec3::ONE)
+        .abs()
+        .max_element();
+    assert!(relative < 1e-6, "{s}");
+    // Tiny columns do not underflow to a zero scale either.
+    let tiny = Mat4::from_cols(Vec4::new(1e-45, 0.0, 0.0, 0.0), Vec4::Y, Vec4::Z, Vec4::W);
+    assert_eq!(matrix::scale_of(&tiny).x, 1e-45);
+}
+
 #[cfg(not(target_family = "wasm"))]
 mod properties {
     use super::*;
@@ -559,11 +630,7 @@ mod properties {
                     },
                     angle_per_frame: angle,
                     axis: Vec3::new(ax, ay, az),
-                    source: [
-                        RotationSource::FreshFromAngle,
-                        RotationSource::FreshFromAngleF64,
-                        RotationSource::IncrementalProduct,
-                    ][usize::from(source)],
+                    source: RotationSource::ALL[usize::from(source)],
                     ..Params::default()
                 },
             )

@@ -35,7 +35,7 @@ fn no_function_panics_or_returns_non_finite_values_on_special_inputs() {
     let v = Vec3::new(0.3, 0.4, 0.5);
     for q in special_quats() {
         for r in special_quats().into_iter().step_by(7) {
-            assert!(finite_or_err(&quat::compose(q, r), fq));
+            assert!(finite_or_err(&quat::mul(q, r), fq));
             assert!(finite_or_err(&interp::slerp(q, r, 0.3), fq));
             assert!(finite_or_err(&interp::slerp_long(q, r, 0.3), fq));
             assert!(finite_or_err(&interp::nlerp(q, r, 0.3), fq));
@@ -152,7 +152,7 @@ fn denormal_and_huge_quaternions_are_rotations_too() {
         assert!(quat::angle_between(q, want).expect("valid") < 1e-6);
         assert!((quat::rotate_vec3(q, Vec3::Z).expect("valid") - Vec3::X).length() < 1e-6);
     }
-    assert!(quat::compose(huge, huge).expect("valid").is_finite());
+    assert!(quat::mul(huge, huge).expect("valid").is_finite());
 }
 
 #[cfg_attr(not(target_family = "wasm"), test)]
@@ -183,6 +183,6 @@ fn seed_equations_in_their_correct_form() {
     );
     let (va, vb) = (a.xyz(), b.xyz());
     let want_v = va.cross(vb) + a.w * vb + b.w * va;
-    let p = quat::mul(a, b);
+    let p = quat::hamilton(a, b);
     assert!((p.xyz() - want_v).length() < 1e-6 && (p.w - (a.w * b.w - va.dot(vb))).abs() < 1e-6);
 }

@@ -60,7 +60,7 @@ proptest! {
     fn outputs_are_unit_for_inputs_of_any_length(q in quaternion(), r in quaternion(), t in 0.0f32..1.0) {
         for out in [
             quat::normalize(q).unwrap(),
-            quat::compose(q, r).unwrap(),
+            quat::mul(q, r).unwrap(),
             interp::slerp(q, r, t).unwrap(),
             interp::pow(q, t).unwrap(),
         ] {
@@ -93,10 +93,10 @@ proptest! {
         let q1 = euler::from_euler(order, a, b, c);
         let q2 = euler::from_euler(reversed, c, b, a);
         prop_assert!(quat_angle(q1, q2) <= 3e-7);
-        // compose(p, q) applies q first: rotating by it equals rotating by q, then p.
+        // mul(p, q) applies q first: rotating by it equals rotating by q, then p.
         let (p, q) = (Quat::from_rotation_x(a), Quat::from_rotation_y(b));
         let v = Vec3::new(0.3, -0.5, 0.8);
-        let lhs = quat::rotate_vec3(quat::compose(p, q).unwrap(), v).unwrap();
+        let lhs = quat::rotate_vec3(quat::mul(p, q).unwrap(), v).unwrap();
         let rhs = quat::rotate_vec3(p, quat::rotate_vec3(q, v).unwrap()).unwrap();
         prop_assert!((lhs - rhs).length() <= 1e-6);
     }
@@ -183,7 +183,7 @@ proptest! {
     fn table_1_inverse_norm_and_addition(q in quaternion(), r in quaternion()) {
         prop_assume!(quat::norm(q).is_finite() && quat::norm(q) > 1e-30);
         let inv = quat::inverse(q).unwrap();
-        let one = quat::mul(inv, q);
+        let one = quat::hamilton(inv, q);
         let scale = 1e-6 * (1.0 + quat::norm(q) * quat::norm(inv));
         prop_assert!((one - Quat::IDENTITY).length() <= scale, "q^-1 q = {:?}", one);
         prop_assert_eq!(quat::norm(q), q.length_squared());

@@ -325,6 +325,59 @@ fn inverse_matrix_is_the_inverse() {
 
 #[cfg_attr(not(target_family = "wasm"), test)]
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn try_inverse_matrix_is_inverse_matrix_or_an_error() {
+    let r = axis_angle(Vec3::new(3.0, -1.0, 2.0), 2.2);
+    for s in [
+        Vec3::ONE,
+        Vec3::new(1.3, 0.7, -2.1),
+        Vec3::splat(1e-3),
+        Vec3::new(-1.0, 1.0, 1.0),
+        Vec3::splat(1e-30),
+    ] {
+        let t = Trs::new(Vec3::new(4.0, -1.0, 2.0), r, s);
+        let want = t.inverse_matrix().to_cols_array().map(f32::to_bits);
+        let got = t
+            .try_inverse_matrix()
+            .unwrap()
+            .to_cols_array()
+            .map(f32::to_bits);
+        assert_eq!(got, want, "{s}: bit for bit");
+    }
+    for s in [
+        Vec3::new(0.0, 1.0, 1.0),
+        Vec3::new(2.0, -0.0, 1.0),
+        Vec3::ZERO,
+    ] {
+        let t = Trs::new(Vec3::ONE, r, s);
+        assert_eq!(
+            t.try_inverse_matrix(),
+            Err(Error::SingularMatrix {
+                determinant: s.x * s.y * s.z
+            }),
+            "{s}"
+        );
+    }
+    let out_of_range = Err(Error::OutOfRange {
+        arg: "trs",
+        expected: "a transform whose inverse fits in f32",
+    });
+    // 1 / 1e-39 overflows f32; so does a huge translation over a tiny scale.
+    let tiny = Trs::new(Vec3::ONE, r, Vec3::new(1.0, 1e-39, 1.0));
+    assert!(!tiny.inverse_matrix().is_finite());
+    assert_eq!(tiny.try_inverse_matrix(), out_of_range);
+    let far = Trs::new(Vec3::splat(1e30), Quat::IDENTITY, Vec3::splat(1e-10));
+    assert!(far.inverse_matrix().x_axis.is_finite());
+    assert_eq!(far.try_inverse_matrix(), out_of_range);
+    let nan = Trs::new(
+        Vec3::ONE,
+        Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0),
+        Vec3::ONE,
+    );
+    assert_eq!(nan.try_inverse_matrix(), out_of_range);
+}
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn inverse_only_when_it_is_a_trs() {
     let r = axis_angle(Vec3::new(1.0, 2.0, 3.0), 1.1);
     // Uniform scale: exact closed form.
@@ -481,6 +534,9 @@ fn nothing_panics_on_hostile_floats() {
                 Vec3::new(a, b, 1.0),
             );
             let _ = t.inverse_matrix();
+            if let Ok(m) = t.try_inverse_matrix() {
+                assert!(m.is_finite(), "{t:?}: {m}");
+            }
             let _ = t.to_mat4();
             for t in [t.inverse(), t.try_mul(&t), t.lerp(&Trs::IDENTITY, 0.5)]
                 .into_iter()

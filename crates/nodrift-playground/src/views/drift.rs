@@ -190,14 +190,7 @@ impl DriftView {
         }
         p.push_f32("deg", self.params.angle_per_frame.to_degrees());
         p.push("axis", route::join_f32(&self.params.axis.to_array()));
-        p.push(
-            "source",
-            match self.params.source {
-                RotationSource::FreshFromAngle => "fresh",
-                RotationSource::FreshFromAngleF64 => "fresh64",
-                RotationSource::IncrementalProduct => "incremental",
-            },
-        );
+        p.push("source", self.params.source.name());
         p.push("grid", self.grid_log2);
         if self.exaggerate {
             p.push("bits", self.bits);
@@ -221,11 +214,8 @@ impl DriftView {
         if let Some(a) = p.floats::<3>("axis") {
             self.params.axis = Vec3::from_array(a);
         }
-        match p.raw("source") {
-            Some("fresh") => self.params.source = RotationSource::FreshFromAngle,
-            Some("fresh64") => self.params.source = RotationSource::FreshFromAngleF64,
-            Some("incremental") => self.params.source = RotationSource::IncrementalProduct,
-            _ => {}
+        if let Some(source) = p.get::<RotationSource>("source") {
+            self.params.source = source;
         }
         if let Some(g) = p.get::<u32>("grid") {
             self.grid_log2 = g.clamp(1, 20);

@@ -3,7 +3,7 @@
 //!
 //! Ring orientations are `nodrift::euler::from_euler` with the inner angles zeroed; the lock
 //! test is `nodrift::euler::gimbal_lock_distance` / `is_gimbal_locked`; the arcball composes
-//! with `nodrift::quat::compose` and `nodrift::interp::from_rotation_arc`.
+//! with `nodrift::quat::mul` and `nodrift::interp::from_rotation_arc`.
 
 use eframe::egui;
 use nodrift::euler::{self, Axis, EulerOrder};
@@ -470,7 +470,7 @@ impl GimbalView {
             {
                 let to = arcball_vector(rect, pos, &cam);
                 if let Ok(step) = nodrift::interp::from_rotation_arc(from, to)
-                    && let Ok(next) = nodrift::quat::compose(step, self.ball)
+                    && let Ok(next) = nodrift::quat::mul(step, self.ball)
                 {
                     self.ball = next;
                     self.follow = false;

@@ -1,0 +1,114 @@
+// Reading arguments: every value a user passes is read once, checked, and held in locals
+// before anything touches wasm memory, so a getter or `valueOf` that throws, frees or
+// re-enters cannot leave anything half done. Numbers must be numbers: strings, BigInts and
+// objects with `valueOf` are refused (a TypeError naming the argument), never converted.
+import { describe } from "./wasm.js";
+
+const TA = Object.getPrototypeOf(Float32Array.prototype);
+const getter = (key) => Object.getOwnPropertyDescriptor(TA, key).get;
+/** Intrinsics of typed arrays: they read the internal slots, not properties a user can replace. */
+export const taLength = getter("length");
+export const taBuffer = getter("buffer");
+export const taByteOffset = getter("byteOffset");
+const taTag = getter(Symbol.toStringTag);
+export const taSet = TA.set;
+export const F32 = Float32Array;
+const CTORS = {
+  Float32Array, Float64Array, Int8Array, Uint8Array, Uint8ClampedArray, Int16Array, Uint16Array, Int32Array, Uint32Array,
+};
+if (typeof Float16Array === "function") CTORS.Float16Array = Float16Array;
+
+/** The element type of a typed array (`"Float32Array"`, ...), or undefined for anything else. */
+export function typedArrayTag(v) {
+  return taTag.call(v);
+}
+
+export function typeError(func, name, what, v) {
+  return new TypeError(`${func}: \`${name}\` must be ${what}, got ${describe(v)}`);
+}
+
+/** `v` when it is a number (NaN and infinities included: the core names those). */
+export function num(func, name, v) {
+  if (typeof v !== "number") throw typeError(func, name, "a number", v);
+  return v;
+}
+
+/** `v` when it is a finite number. */
+export function finite(func, name, v) {
+  if (typeof v !== "number") throw typeError(func, name, "a number", v);
+  if (!Number.isFinite(v)) {
+    const e = new Error(`${func}: \`${name}\` contains NaN or infinity`);
+    e.code = "NON_FINITE";
+    throw e;
+  }
+  return v;
+}
+
+/** An integer count from 0 to `max`. */
+export function count(func, name, v, max) {
+  if (typeof v !== "number") throw typeError(func, name, "an integer", v);
+  if (!Number.isInteger(v) || v < 0 || v > max) {
+    const e = new RangeError(`${func}: \`${name}\` must be an integer from 0 to ${max}, got ${v}`);
+    e.code = "OUT_OF_RANGE";
+    throw e;
+  }
+  return v;
+}
+
+/** `v` when it is an object (not null), for reading fields. */
+export function object(func, name, v, what) {
+  if (v === null || (typeof v !== "object" && typeof v !== "function")) throw typeError(func, name, what, v);
+  return v;
+}
+
+function wrongLength(func, name, given, expected) {
+  const e = new Error(`${func}: \`${name}\` has length ${given}, expected ${expected}`);
+  e.code = "WRONG_LENGTH";
+  return e;
+}
+
+/**
+ * The `n` numbers of an array-like (a plain array, any typed array, `arguments`), as a new
+ * plain array. Typed arrays are read through intrinsics (no user code runs); other array-likes
+ * are read index by index, once each, and every value must be a number.
+ */
+export function numbers(func, name, v, n) {
+  const what = `an array of ${n} numbers`;
+  object(func, name, v, what);
+  const tag = taTag.call(v);
+  if (tag !== undefined) {
+    if (CTORS[tag] === undefined) throw typeError(func, name, what, v);
+    const len = taLength.call(v);
+    if (len !== n) throw wrongLength(func, name, len, n);
+    const view = new CTORS[tag](taBuffer.call(v), taByteOffset.call(v), n);
+    return Array.from(view);
+  }
+  const len = v.length;
+  if (typeof len !== "number") throw typeError(func, name, what, v);
+  if (len !== n) throw wrongLength(func, name, len, n);
+  const out = new Array(n);
+  for (let i = 0; i < n; i++) {
+    const x = v[i];
+    if (typeof x !== "number") throw typeError(func, `${name}[${i}]`, "a number", x);
+    out[i] = x;
+  }
+  return out;
+}
+
+/** Writes `values` into the user's array-like `out` of the same length (checked first). */
+export function writeInto(func, name, out, values) {
+  const n = values.length;
+  object(func, name, out, `an array of ${n} numbers`);
+  const tag = taTag.call(out);
+  const len = tag !== undefined ? taLength.call(out) : out.length;
+  if (len !== n) throw wrongLength(func, name, len, n);
+  if (tag === "BigInt64Array" || tag === "BigUint64Array") throw typeError(func, name, `an array of ${n} numbers`, out);
+  for (let i = 0; i < n; i++) out[i] = values[i];
+  return out;
+}
+
+/** A new Float32Array of `values`, or `values` written into `out` when it is given. */
+export function result(func, out, values) {
+  if (out === undefined) return new F32(values);
+  return writeInto(func, "out", out, values);
+}

@@ -1,0 +1,184 @@
+// Batch functions: one call for many elements. The arrays are copied through the staging
+// area in chunks (kept between calls: no allocation, no zero-fill, no growth of memory); the
+// lengths of the whole arrays are checked first, by the core.
+import * as raw from "./nodrift_bg.js";
+import { F32, count, num, object, taBuffer, taByteOffset, taLength, taSet, typeError, typedArrayTag } from "./args.js";
+import { CHUNK, O, STRIDES, fail, order, slot } from "./wasm.js";
+
+// The kernels, in the order of `KERNELS` in crates/nodrift-wasm/src/batch.rs.
+const COMPOSE_TRS = 0;
+const MUL_QUATS = 1;
+const HAMILTON_QUATS = 2;
+const MUL_MAT4S = 3;
+const SLERP_QUATS = 4;
+const SLERP_QUATS_EACH = 5;
+const TRANSFORM_POINTS = 6;
+const ROTATE_VEC3S = 7;
+const FROM_EULER = 8;
+const TO_EULER = 9;
+const NORMALIZE_QUATS = 10;
+/** Kernels that reject values (zero or non-finite quaternions): see `run`. */
+const CHECKS_VALUES = [false, false, false, false, true, true, false, false, false, true, true];
+
+/** The largest array a batch argument may be, in floats (what wasm32 can address). */
+const MAX_FLOATS = 2 ** 30;
+
+/** A batch input: its length now, and how to get a Float32Array of it that no user code can change. */
+function input(F, name, a) {
+  const tag = typedArrayTag(a);
+  if (tag === "Float32Array") {
+    const len = taLength.call(a);
+    return { len, get: () => new F32(taBuffer.call(a), taByteOffset.call(a), len) };
+  }
+  if (tag !== undefined) {
+    if (tag === "BigInt64Array" || tag === "BigUint64Array") throw typeError(F, name, "a Float32Array or an array of numbers", a);
+    const len = taLength.call(a);
+    // Other number arrays (Float64Array, ...) are converted to f32: copied, no user code.
+    return { len, get: () => copyTyped(a, tag, len) };
+  }
+  object(F, name, a, "a Float32Array or an array of numbers");
+  const len = a.length;
+  if (typeof len !== "number") throw typeError(F, name, "a Float32Array or an array of numbers", a);
+  count(F, `${name}.length`, len, MAX_FLOATS);
+  return {
+    len,
+    get: () => {
+      let f;
+      try {
+        f = new F32(len);
+      } catch {
+        throw Object.assign(new RangeError(`${F}: out of memory: could not copy \`${name}\` (${len} numbers)`), { code: "OUT_OF_MEMORY" });
+      }
+      for (let i = 0; i < len; i++) {
+        const x = a[i];
+        if (typeof x !== "number") throw typeError(F, `${name}[${i}]`, "a number", x);
+        f[i] = x;
+      }
+      return f;
+    },
+  };
+}
+
+const TYPED = {
+  Float64Array, Int8Array, Uint8Array, Uint8ClampedArray, Int16Array, Uint16Array, Int32Array, Uint32Array,
+};
+
+function copyTyped(a, tag, len) {
+  const C = TYPED[tag] ?? (typeof Float16Array === "function" && tag === "Float16Array" ? Float16Array : undefined);
+  if (C === undefined) return new F32(0);
+  return new F32(new C(taBuffer.call(a), taByteOffset.call(a), len));
+}
+
+/** The Float32Array `out`, as our own view of its memory. */
+function output(F, out) {
+  if (typedArrayTag(out) !== "Float32Array") throw typeError(F, "out", "a Float32Array", out);
+  return new F32(taBuffer.call(out), taByteOffset.call(out), taLength.call(out));
+}
+
+/**
+ * Runs kernel `k` over whole arrays: `ins` (batch inputs), into `outArg`.
+ *
+ * Lengths are checked before anything is copied (the core's rules and messages); then every
+ * user-supplied value is read (array-likes are copied, which may run user code), and only
+ * then does the copying through the staging area start, during which no user code runs. On a
+ * length error `out` is untouched; a kernel that rejects values (a zero quaternion in
+ * `slerpQuats`, ...) is first run over all chunks without writing, so `out` is untouched then
+ * too.
+ */
+function run(F, k, outArg, names, args, t = 0, ord = 0) {
+  const outV = output(F, outArg);
+  const ins = args.map((a, i) => input(F, names[i], a));
+  const lens = [...ins.map((x) => x.len), outV.length, 0, 0, 0];
+  O();
+  if (raw.batch_count(k, lens[0], lens[1], lens[2], lens[3]) !== 0) throw fail(F);
+  const n = O()[0];
+  const strides = STRIDES[k];
+  const outStride = strides[strides.length - 1];
+  let srcs = ins.map((x) => x.get());
+  // An input that overlaps `out` other than element for element is read before `out` is written.
+  const outBuf = taBuffer.call(outV);
+  const o0 = taByteOffset.call(outV);
+  srcs = srcs.map((s, j) => {
+    if (taBuffer.call(s) !== outBuf) return s;
+    const s0 = taByteOffset.call(s);
+    const overlaps = s0 < o0 + 4 * outV.length && o0 < s0 + 4 * s.length;
+    return overlaps && !(s0 === o0 && strides[j] === outStride) ? new F32(s) : s;
+  });
+  if (n === 0) return outArg;
+  if (CHECKS_VALUES[k] && n > CHUNK) chunks(F, k, n, srcs, strides, null, 0, t, ord);
+  chunks(F, k, n, srcs, strides, outV, outStride, t, ord);
+  return outArg;
+}
+
+function chunks(F, k, n, srcs, strides, outV, outStride, t, ord) {
+  for (let i = 0; i < n; i += CHUNK) {
+    const m = Math.min(CHUNK, n - i);
+    for (let j = 0; j < srcs.length; j++) {
+      const s = srcs[j];
+      const w = strides[j];
+      const len = w === 0 ? 16 : w * m;
+      const from = w === 0 ? 0 : w * i;
+      taSet.call(slot(j, len), new F32(taBuffer.call(s), taByteOffset.call(s) + 4 * from, len));
+    }
+    if (raw.batch_run(k, m, t, ord) !== 0) throw fail(F);
+    if (outV !== null) taSet.call(outV, slot(3, outStride * m), outStride * i);
+  }
+}
+
+/**
+ * Composes `n` transforms into column-major 4x4 matrices: `out[i] = T(translations[i]) *
+ * R(rotations[i]) * S(scales[i])`. `n = rotations.length / 4`.
+ */
+export function composeTrs(out, translations, rotations, scales) {
+  return run("composeTrs", COMPOSE_TRS, out, ["translations", "rotations", "scales"], [translations, rotations, scales]);
+}
+
+/** The drift-free products of `n` pairs of rotations: `out[i] = a[i] * b[i]`, renormalized. */
+export function mulQuats(out, a, b) {
+  return run("mulQuats", MUL_QUATS, out, ["a", "b"], [a, b]);
+}
+
+/** The exact Hamilton products of `n` pairs of quaternions (not renormalized). */
+export function hamiltonQuats(out, a, b) {
+  return run("hamiltonQuats", HAMILTON_QUATS, out, ["a", "b"], [a, b]);
+}
+
+/** Multiplies `n` pairs of column-major 4x4 matrices: `out[i] = a[i] * b[i]`. */
+export function mulMat4s(out, a, b) {
+  return run("mulMat4s", MUL_MAT4S, out, ["a", "b"], [a, b]);
+}
+
+/** Slerps `n` pairs at one parameter along the shorter arc, within 1e-6 rad of exact. */
+export function slerpQuats(out, a, b, t) {
+  return run("slerpQuats", SLERP_QUATS, out, ["a", "b"], [a, b], num("slerpQuats", "t", t));
+}
+
+/** Slerps `n` pairs, each at its own parameter `t[i]`. */
+export function slerpQuatsEach(out, a, b, t) {
+  return run("slerpQuatsEach", SLERP_QUATS_EACH, out, ["a", "b", "t"], [a, b, t]);
+}
+
+/** Transforms `n` points by one column-major 4x4 `matrix` (divided by w when projective). */
+export function transformPoints(out, matrix, points) {
+  return run("transformPoints", TRANSFORM_POINTS, out, ["matrix", "points"], [matrix, points]);
+}
+
+/** Rotates `n` vectors, each by its own quaternion. */
+export function rotateVec3s(out, rotations, vectors) {
+  return run("rotateVec3s", ROTATE_VEC3S, out, ["rotations", "vectors"], [rotations, vectors]);
+}
+
+/** Converts `n` triples of positional Euler angles in `order` into quaternions. */
+export function eulerToQuats(out, angles, ord = "XYZ") {
+  return run("eulerToQuats", FROM_EULER, out, ["angles"], [angles], 0, order("eulerToQuats", ord));
+}
+
+/** Converts `n` quaternions into positional Euler angles of `order`. */
+export function quatsToEuler(out, quats, ord = "XYZ") {
+  return run("quatsToEuler", TO_EULER, out, ["quats"], [quats], 0, order("quatsToEuler", ord));
+}
+
+/** Normalizes `n` quaternions (in f64). */
+export function normalizeQuats(out, quats) {
+  return run("normalizeQuats", NORMALIZE_QUATS, out, ["quats"], [quats]);
+}

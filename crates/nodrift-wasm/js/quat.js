@@ -1,0 +1,536 @@
+// `Quat`: a quaternion value, four numbers in a plain JS object. Every operation is one call
+// into the core; nothing here computes.
+import * as raw from "./nodrift_bg.js";
+import { F32, finite, num, numbers, object, result, typeError } from "./args.js";
+import { I, O, fail, order } from "./wasm.js";
+
+const fround = Math.fround;
+
+// The components of the last quaternion read by `readQ` (module-level so that reading one
+// allocates nothing; callers copy them to locals before reading the next).
+export let qx = 0;
+export let qy = 0;
+export let qz = 0;
+export let qw = 1;
+
+/** Throws the TypeError for an argument that is not a quaternion-like object. */
+function notQuat(func, name, q) {
+  throw typeError(func, name, "a Quat (an object with numbers x, y, z, w)", q);
+}
+
+/** Reads a quaternion-like `{x, y, z, w}` (a `Quat`, a copy of one, a three.js `Quaternion`). */
+export function readQ(func, name, q) {
+  if (q === null || typeof q !== "object") throw typeError(func, name, "a Quat (an object with numbers x, y, z, w)", q);
+  const x = q.x;
+  const y = q.y;
+  const z = q.z;
+  const w = q.w;
+  if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") {
+    throw typeError(func, name, "a Quat (an object with numbers x, y, z, w)", q);
+  }
+  qx = x;
+  qy = y;
+  qz = z;
+  qw = w;
+}
+
+/** Throws the error for components that are not all finite numbers. */
+function badComponents(F, x, y, z, w) {
+  finite(F, "x", x);
+  finite(F, "y", y);
+  finite(F, "z", z);
+  finite(F, "w", w);
+}
+
+/** The result area's first four numbers as `out` (a new Quat when it is undefined). */
+function give(func, out, o) {
+  const x = o[0];
+  const y = o[1];
+  const z = o[2];
+  const w = o[3];
+  if (out === undefined) return new Quat(x, y, z, w);
+  return setQ(func, out, x, y, z, w);
+}
+
+/** Writes four numbers into the quaternion-like `out`. */
+export function setQ(func, out, x, y, z, w) {
+  if (out === null || typeof out !== "object") throw typeError(func, "out", "a Quat to write the result into", out);
+  out.x = x;
+  out.y = y;
+  out.z = z;
+  out.w = w;
+  return out;
+}
+
+/** Reads a vector given either as `x, y, z` numbers or as one array-like of 3; returns how many arguments it took. */
+export let vx = 0;
+export let vy = 0;
+export let vz = 0;
+export function readV(func, name, a, b, c) {
+  if (typeof a === "number") {
+    vx = a;
+    vy = num(func, `${name}[1]`, b);
+    vz = num(func, `${name}[2]`, c);
+    return 3;
+  }
+  const v = numbers(func, name, a, 3);
+  vx = v[0];
+  vy = v[1];
+  vz = v[2];
+  return 1;
+}
+
+/** Shortest decimal that reads back as the same f32 (`0.1`, not `0.10000000149011612`). */
+export function f32String(x) {
+  if (fround(x) === x && Number.isFinite(x)) {
+    for (let p = 1; p <= 9; p++) {
+      const s = Number(x.toPrecision(p));
+      if (fround(s) === x) return String(s);
+    }
+  }
+  return String(x);
+}
+
+/** Writes an array-like matrix of `n` numbers into the operand area (read fully first). */
+export function putMatrix(func, name, m, n) {
+  const values = numbers(func, name, m, n);
+  const io = I();
+  for (let i = 0; i < n; i++) io[i] = values[i];
+}
+
+/**
+ * A quaternion `[x, y, z, w]`; as a rotation, `v' = q v q^-1` (unit length expected).
+ *
+ * A plain value: four numbers in own properties (`x y z w`, rounded to f32), garbage
+ * collected like any object, no `free()`. A copy (`{...q}`, `Object.assign`,
+ * `structuredClone`) works wherever a `Quat` is expected; so does a three.js `Quaternion`.
+ * Methods return new objects, or write into `out` when one is given (no allocation).
+ */
+export class Quat {
+  /** A quaternion with the given components (default: the identity), stored as given, rounded to f32. */
+  constructor(x = 0, y = 0, z = 0, w = 1) {
+    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z) && Number.isFinite(w))) badComponents("new Quat", x, y, z, w);
+    this.x = fround(x);
+    this.y = fround(y);
+    this.z = fround(z);
+    this.w = fround(w);
+  }
+
+  /** The identity rotation `[0, 0, 0, 1]`. */
+  static identity() {
+    return new Quat(0, 0, 0, 1);
+  }
+
+  /** A quaternion from `array[offset .. offset + 4]` as `x y z w`. */
+  static fromArray(array, offset = 0) {
+    const F = "Quat.fromArray";
+    object(F, "array", array, "an array of numbers");
+    const len = array.length;
+    if (typeof len !== "number" && !ArrayBuffer.isView(array)) throw typeError(F, "array", "an array of numbers", array);
+    const at = num(F, "offset", offset);
+    if (!Number.isInteger(at) || at < 0) throw new RangeError(`${F}: \`offset\` must be a non-negative integer, got ${at}`);
+    const v = at === 0 ? numbers(F, "array", array, 4) : numbers(F, "array", Array.prototype.slice.call(array, at, at + 4), 4);
+    return new Quat(v[0], v[1], v[2], v[3]);
+  }
+
+  /** The rotation of `angle` radians about `axis` (`[x, y, z]` or `x, y, z`; any non-zero length). */
+  static fromAxisAngle(a, b, c, d) {
+    const F = "Quat.fromAxisAngle";
+    const used = readV(F, "axis", a, b, c);
+    const angle = num(F, "angle", used === 3 ? d : b);
+    const o = O();
+    if (raw.quat_from_axis_angle(vx, vy, vz, angle) !== 0) throw fail(F);
+    return give(F, undefined, o);
+  }
+
+  /** The rotation of positional Euler angles `a, b, c` (radians) in `order` (default `"XYZ"`). */
+  static fromEuler(a, b, c, ord = "XYZ", out = undefined) {
+    const k = order("Quat.fromEuler", ord);
+    if (typeof a !== "number" || typeof b !== "number" || typeof c !== "number") {
+      num("Quat.fromEuler", "a", a);
+      num("Quat.fromEuler", "b", b);
+      num("Quat.fromEuler", "c", c);
+    }
+    const o = O();
+    if (raw.quat_from_euler(a, b, c, k) !== 0) throw fail("Quat.fromEuler");
+    return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ("Quat.fromEuler", out, o[0], o[1], o[2], o[3]);
+  }
+
+  /** The rotation of a column-major 3x3 matrix (9 numbers). */
+  static fromMat3(m) {
+    const F = "Quat.fromMat3";
+    putMatrix(F, "m", m, 9);
+    const o = O();
+    if (raw.quat_from_mat3() !== 0) throw fail(F);
+    return give(F, undefined, o);
+  }
+
+  /** The rotation of the upper 3x3 of a column-major 4x4 matrix (16 numbers). */
+  static fromMat4(m) {
+    const F = "Quat.fromMat4";
+    putMatrix(F, "m", m, 16);
+    const o = O();
+    if (raw.quat_from_mat4() !== 0) throw fail(F);
+    return give(F, undefined, o);
+  }
+
+  /** The shortest rotation turning direction `from` onto direction `to` (arrays of 3). */
+  static fromRotationArc(from, to) {
+    const F = "Quat.fromRotationArc";
+    const f = numbers(F, "from", from, 3);
+    const t = numbers(F, "to", to, 3);
+    const o = O();
+    if (raw.quat_from_rotation_arc(f[0], f[1], f[2], t[0], t[1], t[2]) !== 0) throw fail(F);
+    return give(F, undefined, o);
+  }
+
+  /** The rotation turning `+Z` onto `forward` with `+Y` as close to `up` as it can. */
+  static lookRotation(forward, up) {
+    const F = "Quat.lookRotation";
+    const f = numbers(F, "forward", forward, 3);
+    const u = numbers(F, "up", up, 3);
+    const o = O();
+    if (raw.quat_look_rotation(f[0], f[1], f[2], u[0], u[1], u[2]) !== 0) throw fail(F);
+    return give(F, undefined, o);
+  }
+
+  /** Squad between `q1` (t = 0) and `q2` (t = 1) with neighbours `q0` and `q3`. */
+  static squad(q0, q1, q2, q3, t, out = undefined) {
+    const F = "Quat.squad";
+    const keys = [q0, q1, q2, q3].map((q, i) => {
+      readQ(F, `q${i}`, q);
+      return [qx, qy, qz, qw];
+    });
+    num(F, "t", t);
+    const io = I();
+    for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) io[4 * i + j] = keys[i][j];
+    const o = O();
+    if (raw.quat_squad(t) !== 0) throw fail(F);
+    return give(F, out, o);
+  }
+
+  /** The inner squad control point at `cur`, from its neighbours. */
+  static squadTangent(prev, cur, next, out = undefined) {
+    const F = "Quat.squadTangent";
+    const keys = [prev, cur, next].map((q, i) => {
+      readQ(F, ["prev", "cur", "next"][i], q);
+      return [qx, qy, qz, qw];
+    });
+    const io = I();
+    for (let i = 0; i < 3; i++) for (let j = 0; j < 4; j++) io[4 * i + j] = keys[i][j];
+    const o = O();
+    if (raw.quat_squad_tangent() !== 0) throw fail(F);
+    return give(F, out, o);
+  }
+
+  /** Sets the components (rounded to f32); returns `this`. */
+  set(x, y, z, w) {
+    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z) && Number.isFinite(w))) badComponents("Quat.set", x, y, z, w);
+    this.x = fround(x);
+    this.y = fround(y);
+    this.z = fround(z);
+    this.w = fround(w);
+    return this;
+  }
+
+  /** Copies `q` into this; returns `this`. */
+  copy(q) {
+    readQ("Quat.copy", "q", q);
+    return this.set(qx, qy, qz, qw);
+  }
+
+  /** A copy. */
+  clone() {
+    readQ("Quat.clone", "this", this);
+    return new Quat(qx, qy, qz, qw);
+  }
+
+  /**
+   * The rotation `this * r` (first `r`, then `this`), computed in f64 and renormalized, so
+   * chains of products do not drift (10^6 of them keep `| |q| - 1 |` below 1e-7).
+   */
+  mul(r, out) {
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat("Quat.mul", "this", this);
+    if (r === null || typeof r !== "object") notQuat("Quat.mul", "r", r);
+    const bx = r.x;
+    const by = r.y;
+    const bz = r.z;
+    const bw = r.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat("Quat.mul", "r", r);
+    const o = O();
+    if (raw.quat_mul(ax, ay, az, aw, bx, by, bz, bw) !== 0) throw fail("Quat.mul");
+    return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ("Quat.mul", out, o[0], o[1], o[2], o[3]);
+  }
+
+  /** The exact Hamilton product `this * r` of any two quaternions (not renormalized). */
+  hamilton(r, out = undefined) {
+    const F = "Quat.hamilton";
+    readQ(F, "this", this);
+    const ax = qx;
+    const ay = qy;
+    const az = qz;
+    const aw = qw;
+    readQ(F, "r", r);
+    const o = O();
+    if (raw.quat_hamilton(ax, ay, az, aw, qx, qy, qz, qw) !== 0) throw fail(F);
+    return give(F, out, o);
+  }
+
+  /** The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion. */
+  conjugate(out = undefined) {
+    return unary(this, "Quat.conjugate", raw.quat_conjugate, out);
+  }
+
+  /** The inverse `conjugate / |q|^2`. */
+  inverse(out = undefined) {
+    return unary(this, "Quat.inverse", raw.quat_inverse, out);
+  }
+
+  /** `this / |this|` (in f64). */
+  normalize(out = undefined) {
+    return unary(this, "Quat.normalize", raw.quat_normalize, out);
+  }
+
+  /** The quaternion logarithm. */
+  log(out = undefined) {
+    return unary(this, "Quat.log", raw.quat_log, out);
+  }
+
+  /** The quaternion exponential. */
+  exp(out = undefined) {
+    return unary(this, "Quat.exp", raw.quat_exp, out);
+  }
+
+
+  /** The length `|q|`, in f64 (finite for every finite quaternion). */
+  length() {
+    const F = "Quat.length";
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_length(qx, qy, qz, qw) !== 0) throw fail(F);
+    return o[0];
+  }
+
+  /** The 4D dot product with `r`, in f64. */
+  dot(r) {
+    const F = "Quat.dot";
+    readQ(F, "this", this);
+    const ax = qx;
+    const ay = qy;
+    const az = qz;
+    const aw = qw;
+    readQ(F, "r", r);
+    const o = O();
+    if (raw.quat_dot(ax, ay, az, aw, qx, qy, qz, qw) !== 0) throw fail(F);
+    return o[0];
+  }
+
+  /** Whether every component is within `epsilon` (default 1e-6, finite and >= 0) of `r`'s. */
+  equals(r, epsilon = 1e-6) {
+    const F = "Quat.equals";
+    readQ(F, "this", this);
+    const ax = qx;
+    const ay = qy;
+    const az = qz;
+    const aw = qw;
+    readQ(F, "r", r);
+    if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
+    O();
+    return raw.quat_equals(ax, ay, az, aw, qx, qy, qz, qw, epsilon) === 1;
+  }
+
+  /** The angle in radians, in `[0, pi]`, of the rotation from `this` to `b`; exact for tiny angles. */
+  angleTo(b) {
+    const F = "Quat.angleTo";
+    readQ(F, "this", this);
+    const ax = qx;
+    const ay = qy;
+    const az = qz;
+    const aw = qw;
+    readQ(F, "b", b);
+    const o = O();
+    if (raw.quat_angle_to(ax, ay, az, aw, qx, qy, qz, qw) !== 0) throw fail(F);
+    return o[0];
+  }
+
+  /** Rotates the vector (`x, y, z` or `[x, y, z]`): `q v q^-1`, as a new Float32Array(3) or into `out`. */
+  rotateVec3(a, b, c, d) {
+    const F = "Quat.rotateVec3";
+    const used = readV(F, "v", a, b, c);
+    const out = used === 3 ? d : b;
+    const x = vx;
+    const y = vy;
+    const z = vz;
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_rotate_vec3(qx, qy, qz, qw, x, y, z) !== 0) throw fail(F);
+    return result(F, out, [o[0], o[1], o[2]]);
+  }
+
+  /** The positional Euler angles `[a, b, c]` in `order` (default `"XYZ"`), as a Float32Array(3) or into `out`. */
+  toEuler(ord = "XYZ", out = undefined) {
+    const k = order("Quat.toEuler", ord);
+    const x = this.x;
+    const y = this.y;
+    const z = this.z;
+    const w = this.w;
+    if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat("Quat.toEuler", "this", this);
+    const o = O();
+    if (raw.quat_to_euler(x, y, z, w, k) !== 0) throw fail("Quat.toEuler");
+    if (out === undefined) {
+      const e = new F32(3);
+      e[0] = o[0];
+      e[1] = o[1];
+      e[2] = o[2];
+      return e;
+    }
+    return result("Quat.toEuler", out, [o[0], o[1], o[2]]);
+  }
+
+  /** Whether this rotation is at gimbal lock in `order` (middle angle within 1e-3 rad of singular). */
+  isGimbalLocked(ord = "XYZ") {
+    const F = "Quat.isGimbalLocked";
+    const k = order(F, ord);
+    readQ(F, "this", this);
+    O();
+    const r = raw.quat_is_gimbal_locked(qx, qy, qz, qw, k);
+    if (r > 1) throw fail(F);
+    return r === 1;
+  }
+
+  /** The distance in radians of the middle Euler angle from gimbal lock in `order`. */
+  gimbalLockDistance(ord = "XYZ") {
+    const F = "Quat.gimbalLockDistance";
+    const k = order(F, ord);
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_gimbal_lock_distance(qx, qy, qz, qw, k) !== 0) throw fail(F);
+    return o[0];
+  }
+
+  /** The rotation matrix, column-major, as a new Float32Array(9) or into `out`. */
+  toMat3(out = undefined) {
+    const F = "Quat.toMat3";
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_to_mat3(qx, qy, qz, qw) !== 0) throw fail(F);
+    return result(F, out, Array.from(o.subarray(0, 9)));
+  }
+
+  /** The rotation matrix as a column-major 4x4 (no translation), a new Float32Array(16) or into `out`. */
+  toMat4(out = undefined) {
+    const F = "Quat.toMat4";
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_to_mat4(qx, qy, qz, qw) !== 0) throw fail(F);
+    return result(F, out, Array.from(o.subarray(0, 16)));
+  }
+
+  /** The axis (unit Float32Array(3)) and angle (radians, in `[0, pi]`). */
+  toAxisAngle() {
+    const F = "Quat.toAxisAngle";
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_to_axis_angle(qx, qy, qz, qw) !== 0) throw fail(F);
+    return { axis: new F32([o[0], o[1], o[2]]), angle: o[3] };
+  }
+
+  /** Spherical linear interpolation to `b` along the shorter arc; within 1e-6 rad of exact. */
+  slerp(b, t, out = undefined) {
+    return interp(this, "Quat.slerp", 0, b, t, out);
+  }
+
+  /** Slerp along the longer arc. */
+  slerpLong(b, t, out = undefined) {
+    return interp(this, "Quat.slerpLong", 1, b, t, out);
+  }
+
+  /** Normalized linear interpolation along the shorter arc. */
+  nlerp(b, t, out = undefined) {
+    return interp(this, "Quat.nlerp", 2, b, t, out);
+  }
+
+
+  /** This rotation to the power `t`: the same axis, `t` times the angle. */
+  pow(t, out = undefined) {
+    const F = "Quat.pow";
+    num(F, "t", t);
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_pow(qx, qy, qz, qw, t) !== 0) throw fail(F);
+    return give(F, out, o);
+  }
+
+  /** Splits this rotation into `swing * twist`, `twist` about `axis` (`[x, y, z]` or `x, y, z`). */
+  swingTwist(a, b, c) {
+    const F = "Quat.swingTwist";
+    readV(F, "axis", a, b, c);
+    const x = vx;
+    const y = vy;
+    const z = vz;
+    readQ(F, "this", this);
+    const o = O();
+    if (raw.quat_swing_twist(qx, qy, qz, qw, x, y, z) !== 0) throw fail(F);
+    return { swing: new Quat(o[0], o[1], o[2], o[3]), twist: new Quat(o[4], o[5], o[6], o[7]) };
+  }
+
+  /** `[x, y, z, w]` as a new Float32Array(4), or into `out` from `offset`. */
+  toArray(out = undefined, offset = 0) {
+    const F = "Quat.toArray";
+    readQ(F, "this", this);
+    if (out === undefined) return new F32([qx, qy, qz, qw]);
+    object(F, "out", out, "an array to write into");
+    const at = num(F, "offset", offset);
+    if (!Number.isInteger(at) || at < 0) throw new RangeError(`${F}: \`offset\` must be a non-negative integer, got ${at}`);
+    out[at] = qx;
+    out[at + 1] = qy;
+    out[at + 2] = qz;
+    out[at + 3] = qw;
+    return out;
+  }
+
+  /** `[x, y, z, w]`, for `JSON.stringify`. */
+  toJSON() {
+    readQ("Quat.toJSON", "this", this);
+    return [qx, qy, qz, qw];
+  }
+
+  /** `"Quat(x, y, z, w)"` with the shortest decimals that read back as the same f32. */
+  toString() {
+    readQ("Quat.toString", "this", this);
+    return `Quat(${f32String(qx)}, ${f32String(qy)}, ${f32String(qz)}, ${f32String(qw)})`;
+  }
+}
+
+function unary(self, F, f, out) {
+  const x = self.x;
+  const y = self.y;
+  const z = self.z;
+  const w = self.w;
+  if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat(F, "this", self);
+  const o = O();
+  if (f(x, y, z, w) !== 0) throw fail(F);
+  return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ(F, out, o[0], o[1], o[2], o[3]);
+}
+
+function interp(self, F, kind, b, t, out) {
+  const ax = self.x;
+  const ay = self.y;
+  const az = self.z;
+  const aw = self.w;
+  if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", self);
+  if (b === null || typeof b !== "object") notQuat(F, "b", b);
+  const bx = b.x;
+  const by = b.y;
+  const bz = b.z;
+  const bw = b.w;
+  if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
+  if (typeof t !== "number") num(F, "t", t);
+  const o = O();
+  if (raw.quat_interp(kind, ax, ay, az, aw, bx, by, bz, bw, t) !== 0) throw fail(F);
+  return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ(F, out, o[0], o[1], o[2], o[3]);
+}

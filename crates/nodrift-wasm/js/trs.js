@@ -1,0 +1,299 @@
+// `Trs`: translation, rotation and scale kept apart (the seed's `Pose`), a plain JS value.
+import * as raw from "./nodrift_bg.js";
+import { F32, finite, num, numbers, object, result } from "./args.js";
+import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, vx, vy, vz } from "./quat.js";
+import { O, fail } from "./wasm.js";
+
+// The ten numbers of the last transform read by `readT`: translation, rotation, scale.
+const T = new Float64Array(10);
+
+/** Reads a transform-like `{translation, rotation, scale}` into `T`. */
+function readT(func, name, v) {
+  object(func, name, v, "a Trs (an object with translation, rotation and scale)");
+  const t = v.translation;
+  const r = v.rotation;
+  const s = v.scale;
+  const tt = numbers(func, `${name}.translation`, t, 3);
+  readQ(func, `${name}.rotation`, r);
+  // Copied at once: reading the scale may run user code that reads other quaternions.
+  const rx = qx;
+  const ry = qy;
+  const rz = qz;
+  const rw = qw;
+  const ss = numbers(func, `${name}.scale`, s, 3);
+  T[0] = tt[0];
+  T[1] = tt[1];
+  T[2] = tt[2];
+  T[3] = rx;
+  T[4] = ry;
+  T[5] = rz;
+  T[6] = rw;
+  T[7] = ss[0];
+  T[8] = ss[1];
+  T[9] = ss[2];
+}
+
+/** The ten numbers from `o[at..]` as `out` (a new Trs when undefined). */
+function give(func, out, o, at = 0) {
+  const v = Array.from(o.subarray(at, at + 10));
+  if (out === undefined) return make(v);
+  object(func, "out", out, "a Trs to write the result into");
+  const t = out.translation;
+  const s = out.scale;
+  object(func, "out.translation", t, "an array of 3 numbers");
+  object(func, "out.scale", s, "an array of 3 numbers");
+  const r = out.rotation;
+  t[0] = v[0];
+  t[1] = v[1];
+  t[2] = v[2];
+  setQ(func, r, v[3], v[4], v[5], v[6]);
+  s[0] = v[7];
+  s[1] = v[8];
+  s[2] = v[9];
+  return out;
+}
+
+function make(v) {
+  const t = Object.create(Trs.prototype);
+  t.translation = new F32([v[0], v[1], v[2]]);
+  t.rotation = new Quat(v[3], v[4], v[5], v[6]);
+  t.scale = new F32([v[7], v[8], v[9]]);
+  return t;
+}
+
+function finite3(func, name, v) {
+  for (let i = 0; i < 3; i++) finite(func, `${name}[${i}]`, v[i]);
+  return v;
+}
+
+/**
+ * A transform kept as translation, rotation and scale (`M = T * R * S`, column-major,
+ * `p' = M p`): the matrix is composed on demand, and `setRotation` never touches the scale,
+ * so nothing drifts.
+ *
+ * A plain mutable value: `translation` and `scale` are Float32Array(3), `rotation` a `Quat`,
+ * all own properties; copies work wherever a `Trs` is expected. No `free()`.
+ */
+export class Trs {
+  /** A transform from its parts (default: the identity). */
+  constructor(translation = [0, 0, 0], rotation = undefined, scale = [1, 1, 1]) {
+    const F = "new Trs";
+    this.translation = new F32(finite3(F, "translation", numbers(F, "translation", translation, 3)));
+    if (rotation === undefined) {
+      this.rotation = new Quat();
+    } else {
+      readQ(F, "rotation", rotation);
+      this.rotation = new Quat(qx, qy, qz, qw);
+    }
+    this.scale = new F32(finite3(F, "scale", numbers(F, "scale", scale, 3)));
+  }
+
+  /** The identity transform. */
+  static identity() {
+    return new Trs();
+  }
+
+  /** A transform from its parts: `translation` and `scale` arrays of 3, `rotation` a Quat. */
+  static fromParts(translation, rotation, scale) {
+    readQ("Trs.fromParts", "rotation", rotation);
+    return new Trs(translation, rotation, scale);
+  }
+
+  /**
+   * Decomposes an affine column-major 4x4 matrix (16 numbers) into translation, rotation and
+   * scale; exact for negative and tiny scales. Throws (code `"SHEAR"`, `"SINGULAR"`,
+   * `"PROJECTIVE"`) when the matrix is not a TRS.
+   */
+  static fromMat4(m) {
+    return decomposeAs("Trs.fromMat4", m);
+  }
+
+  /** Sets the translation (`x, y, z` or `[x, y, z]`); returns `this`. */
+  setTranslation(a, b, c) {
+    const F = "Trs.setTranslation";
+    readV(F, "translation", a, b, c);
+    const v = finite3(F, "translation", [vx, vy, vz]);
+    const t = numbers(F, "this.translation", this.translation, 3) && this.translation;
+    t[0] = v[0];
+    t[1] = v[1];
+    t[2] = v[2];
+    return this;
+  }
+
+  /** Sets the rotation; the scale is not read or written (bit-exact forever). Returns `this`. */
+  setRotation(q) {
+    const F = "Trs.setRotation";
+    readQ(F, "rotation", q);
+    this.rotation = new Quat(qx, qy, qz, qw);
+    return this;
+  }
+
+  /** Sets the scale (`x, y, z` or `[x, y, z]`; negative components are reflections); returns `this`. */
+  setScale(a, b, c) {
+    const F = "Trs.setScale";
+    readV(F, "scale", a, b, c);
+    const v = finite3(F, "scale", [vx, vy, vz]);
+    const s = numbers(F, "this.scale", this.scale, 3) && this.scale;
+    s[0] = v[0];
+    s[1] = v[1];
+    s[2] = v[2];
+    return this;
+  }
+
+  /** Copies `other` into this; returns `this`. */
+  copy(other) {
+    readT("Trs.copy", "other", other);
+    const v = Array.from(T);
+    this.translation = new F32(v.slice(0, 3));
+    this.rotation = new Quat(v[3], v[4], v[5], v[6]);
+    this.scale = new F32(v.slice(7, 10));
+    return this;
+  }
+
+  /** A copy (with its own arrays). */
+  clone() {
+    readT("Trs.clone", "this", this);
+    return make(Array.from(T));
+  }
+
+  /** The column-major matrix `T * R * S`, a new Float32Array(16) or into `out`. */
+  toMat4(out = undefined) {
+    return matrixOf(this, "Trs.toMat4", raw.trs_to_mat4, out);
+  }
+
+  /** The inverse (world-to-local) matrix `S^-1 R^T T^-1`; throws (`"SINGULAR"`) for a zero scale. */
+  inverseMatrix(out = undefined) {
+    return matrixOf(this, "Trs.inverseMatrix", raw.trs_inverse_matrix, out);
+  }
+
+  /** The inverse as a Trs; throws (code `"SHEAR"`) when it is not one: see `tryInverse`, `inverseMatrix`. */
+  inverse(out = undefined) {
+    const F = "Trs.inverse";
+    readT(F, "this", this);
+    const o = O();
+    if (raw.trs_inverse(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
+    return give(F, out, o);
+  }
+
+  /** The inverse as a Trs, or `null` when it has shear or the scale is zero. */
+  tryInverse(out = undefined) {
+    try {
+      return this.inverse(out);
+    } catch (e) {
+      if (e.code === "SHEAR" || e.code === "SINGULAR" || e.code === "ZERO_LENGTH" || e.code === "OUT_OF_RANGE") return null;
+      throw e;
+    }
+  }
+
+  /** The product `this * other` (`other` first) as a Trs; throws (code `"SHEAR"`) when it is not one. */
+  mul(other, out = undefined) {
+    return pair(this, "Trs.mul", 0, other, 0, out);
+  }
+
+  /** `this * other` as a Trs, or `null` when the product has shear or is singular (Rust: `Trs::try_mul`). */
+  tryMul(other, out = undefined) {
+    try {
+      return this.mul(other, out);
+    } catch (e) {
+      if (e.code === "SHEAR" || e.code === "SINGULAR") return null;
+      throw e;
+    }
+  }
+
+  /** The exact product `this * other` as a column-major matrix, shear and all. */
+  mulMatrix(other, out = undefined) {
+    const F = "Trs.mulMatrix";
+    readT(F, "this", this);
+    const a = Array.from(T);
+    readT(F, "other", other);
+    const o = O();
+    if (raw.trs_pair(1, ...a, ...T, 0) !== 0) throw fail(F);
+    return result(F, out, Array.from(o.subarray(0, 16)));
+  }
+
+  /** Interpolates to `other`: translation and scale linearly, rotation by slerp. */
+  lerp(other, t, out = undefined) {
+    return pair(this, "Trs.lerp", 2, other, num("Trs.lerp", "t", t), out);
+  }
+
+  /** `R (S p) + T` for the point (`x, y, z` or `[x, y, z]`), a new Float32Array(3) or into `out`. */
+  transformPoint(a, b, c, d) {
+    return transform(this, "Trs.transformPoint", 1, a, b, c, d);
+  }
+
+  /** `R (S v)` for the direction (`x, y, z` or `[x, y, z]`): translation does not move it. */
+  transformVector(a, b, c, d) {
+    return transform(this, "Trs.transformVector", 0, a, b, c, d);
+  }
+
+  /** Whether translation, rotation and scale are each within `epsilon` (default 1e-6) component-wise. */
+  equals(other, epsilon = 1e-6) {
+    const F = "Trs.equals";
+    readT(F, "this", this);
+    const a = Array.from(T);
+    readT(F, "other", other);
+    if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
+    return a.every((x, i) => Math.abs(x - T[i]) <= epsilon);
+  }
+
+  /** `{translation: [..], rotation: [..], scale: [..]}` of plain arrays, for `JSON.stringify`. */
+  toJSON() {
+    readT("Trs.toJSON", "this", this);
+    return { translation: Array.from(T.subarray(0, 3)), rotation: Array.from(T.subarray(3, 7)), scale: Array.from(T.subarray(7, 10)) };
+  }
+
+  /** `"Trs(t: [x, y, z], r: [x, y, z, w], s: [x, y, z])"`. */
+  toString() {
+    readT("Trs.toString", "this", this);
+    const list = (a, b) => Array.from(T.subarray(a, b), f32String).join(", ");
+    return `Trs(t: [${list(0, 3)}], r: [${list(3, 7)}], s: [${list(7, 10)}])`;
+  }
+}
+
+function matrixOf(self, F, f, out) {
+  readT(F, "this", self);
+  const o = O();
+  if (f(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
+  return result(F, out, Array.from(o.subarray(0, 16)));
+}
+
+function pair(self, F, op, other, t, out) {
+  readT(F, "this", self);
+  const a = Array.from(T);
+  readT(F, "other", other);
+  const o = O();
+  if (raw.trs_pair(op, ...a, ...T, t) !== 0) throw fail(F);
+  return give(F, out, o);
+}
+
+function transform(self, F, point, a, b, c, d) {
+  const used = readV(F, point ? "point" : "vector", a, b, c);
+  const out = used === 3 ? d : b;
+  const p = [vx, vy, vz];
+  readT(F, "this", self);
+  const o = O();
+  if (raw.trs_transform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], p[0], p[1], p[2]) !== 0) throw fail(F);
+  return result(F, out, [o[0], o[1], o[2]]);
+}
+
+function decomposeAs(F, m) {
+  putMatrix(F, "m", m, 16);
+  const o = O();
+  if (raw.trs_from_mat4() !== 0) throw fail(F);
+  return give(F, undefined, o);
+}
+
+/** Decomposes an affine column-major matrix into a `Trs`; the same as `Trs.fromMat4`. */
+export function decompose(m) {
+  return decomposeAs("decompose", m);
+}
+
+/** The nearest TRS to any non-singular affine matrix (sheared or not) and the residual it leaves. */
+export function decomposePolar(m) {
+  const F = "decomposePolar";
+  putMatrix(F, "m", m, 16);
+  const o = O();
+  if (raw.trs_decompose_polar() !== 0) throw fail(F);
+  return { trs: give(F, undefined, o), residual: o[10] };
+}
+
