@@ -36,7 +36,9 @@ const wasmGzip = rows[0][2];
 const totalGzip = rows.reduce((n, r) => n + r[2], 0);
 console.log(`\n.wasm gzip ${wasmGzip} bytes: ${wasmGzip <= BUDGET ? "within" : "OVER"} the budget of ${kib(BUDGET)} (${kib(BUDGET - wasmGzip)} left)`);
 console.log(`package (.wasm and JS, each gzipped) ${totalGzip} bytes: ${totalGzip <= PACKAGE_BUDGET ? "within" : "OVER"} the budget of ${kib(PACKAGE_BUDGET)} (${kib(PACKAGE_BUDGET - totalGzip)} left)`);
-if (process.argv.includes("--check")) {
+// `npm run size --check` hands the flag to npm, which passes it on as npm_config_check.
+const check = process.argv.includes("--check") || process.env.npm_config_check === "true";
+if (check) {
   if (wasmGzip > BUDGET) fail(`the .wasm is ${kib(wasmGzip)} gzip, over the ${kib(BUDGET)} budget`);
   if (totalGzip > PACKAGE_BUDGET) fail(`the package is ${kib(totalGzip)} gzip, over the ${kib(PACKAGE_BUDGET)} budget`);
 }

@@ -130,21 +130,18 @@ test("slerp within 1e-6 rad for nearly identical and nearly opposite inputs", (t
   report(t, "slerp error (rad)", worst, 1e-6);
 });
 
-test("|q| - 1 within 1e-6 after 10^6 chained compose through the API", (t) => {
+test("|q| - 1 within 1e-6 after 10^6 chained mul through the API", (t) => {
   const step = Quat.fromAxisAngle(1, 2, 3, 0.001);
   let q = Quat.identity();
-  for (let i = 0; i < 1_000_000; i++) {
-    const next = q.compose(step);
-    q.free();
-    q = next;
-  }
-  report(t, "| |q| - 1 | after 1e6 compose", Math.abs(q.length() - 1), 1e-6);
-  // The exact product (mul, not renormalized) is what gl-matrix and three.js do; it drifts.
+  for (let i = 0; i < 1_000_000; i++) q = q.mul(step);
+  report(t, "| |q| - 1 | after 1e6 mul", Math.abs(q.length() - 1), 1e-6);
+  // The same chain written into one object through `out`.
+  const r = Quat.identity();
+  for (let i = 0; i < 1_000_000; i++) r.mul(step, r);
+  assert.deepEqual(r, q, "mul(step, out) computes what mul(step) does");
+  // The exact product (hamilton, not renormalized) is what gl-matrix and three.js do; it drifts.
   let p = Quat.identity();
-  for (let i = 0; i < 100_000; i++) {
-    const next = p.mul(step);
-    p.free();
-    p = next;
-  }
-  t.diagnostic(`for comparison, | |q| - 1 | after 1e5 mul (no renormalization): ${Math.abs(p.length() - 1).toExponential(2)}`);
+  for (let i = 0; i < 100_000; i++) p = p.hamilton(step);
+  t.diagnostic(`for comparison, | |q| - 1 | after 1e5 hamilton (no renormalization): ${Math.abs(p.length() - 1).toExponential(2)}`);
+  assert.ok(Math.abs(p.length() - 1) > Math.abs(q.length() - 1), "the raw product drifts more than the renormalized one");
 });

@@ -41,6 +41,8 @@ const forms = {
   "initSync(bytes)": "initSync(readFileSync(wasmPath)); check(); if (initSync() !== (await init())) throw new Error('not idempotent');",
   "initSync({ module })": "initSync({ module: new WebAssembly.Module(readFileSync(wasmPath)) }); check();",
   "initSync() in Node": "initSync(); check();",
+  "the instance is a frozen { memory }, shared by init and initSync": "const a = await init(); if (!Object.isFrozen(a) || Object.keys(a).join() !== 'memory' || !(a.memory instanceof WebAssembly.Memory) || initSync() !== a || (await init()) !== a) throw new Error('not one frozen { memory }'); check();",
+  "initSync while init is pending": "const p = init(); const s = initSync(); if ((await p) !== s) throw new Error('two instances'); check();",
   "a failed init can be retried": "let failed = false; try { await init(new Uint8Array([0, 1, 2])); } catch { failed = true; } if (!failed || isInitialized()) throw new Error('should fail'); await init(); check();",
 };
 

@@ -282,3 +282,24 @@ test("matrices drop into three.js and gl-matrix without copies or transposes", (
   assert.deepEqual(new THREE.Vector3().setFromMatrixPosition(tm).toArray(), [1, 2, 3]);
   assert.deepEqual(Array.from(mat4.getTranslation(vec3.create(), m)), [1, 2, 3]);
 });
+
+test("Quat and THREE.Quaternion are interchangeable objects: x y z w fields both ways", () => {
+  const r = rng(13);
+  for (let i = 0; i < N; i++) {
+    const a = Quat.fromArray(randomQuat(r));
+    const b = Quat.fromArray(randomQuat(r));
+    const ta = new THREE.Quaternion().copy(a); // three reads a Quat's own fields
+    assert.deepEqual(ta.toArray(), Array.from(a.toArray()));
+    // A three.js Quaternion (getters over _x ...) is accepted wherever a Quat is read.
+    assert.deepEqual(b.mul(ta), b.mul(a), "as an argument");
+    assert.deepEqual(Quat.prototype.slerp.call(ta, b, 0.3), a.slerp(b, 0.3), "as `this`");
+    const out = new THREE.Quaternion();
+    assert.equal(a.mul(b, out), out, "as `out`");
+    assert.ok(maxDiff(out.toArray(), tq(a).multiply(tq(b)).toArray()) < TOL, "three multiply");
+    // A Trs made of three.js parts.
+    const tr = { translation: new THREE.Vector3(1, 2, 3).toArray(), rotation: ta, scale: [1, 2, 3] };
+    const m = Trs.prototype.toMat4.call(tr);
+    const three = new THREE.Matrix4().compose(new THREE.Vector3(1, 2, 3), ta, new THREE.Vector3(1, 2, 3));
+    assert.ok(maxDiff(m, three.elements) < 4 * TOL);
+  }
+});

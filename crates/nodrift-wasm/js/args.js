@@ -44,6 +44,17 @@ export function finite(func, name, v) {
   return v;
 }
 
+/** `v` when it is a finite number that stays finite as an f32 (below about 3.4e38 in size). */
+export function finite32(func, name, v) {
+  finite(func, name, v);
+  if (!Number.isFinite(Math.fround(v))) {
+    const e = new RangeError(`${func}: \`${name}\` is ${v}, outside the range of f32 (about 3.4e38)`);
+    e.code = "OUT_OF_RANGE";
+    throw e;
+  }
+  return v;
+}
+
 /** An integer count from 0 to `max`. */
 export function count(func, name, v, max) {
   if (typeof v !== "number") throw typeError(func, name, "an integer", v);
@@ -95,15 +106,32 @@ export function numbers(func, name, v, n) {
   return out;
 }
 
-/** Writes `values` into the user's array-like `out` of the same length (checked first). */
-export function writeInto(func, name, out, values) {
-  const n = values.length;
-  object(func, name, out, `an array of ${n} numbers`);
+/**
+ * Checks that `out` can take `n` numbers from `offset` (an array-like, a number typed array
+ * that is not detached) and returns its length.
+ */
+export function writable(func, name, out, n, offset = 0) {
+  const what = `an array of ${n} numbers to write into`;
+  object(func, name, out, what);
   const tag = taTag.call(out);
+  if (tag !== undefined && CTORS[tag] === undefined) throw typeError(func, name, what, out);
   const len = tag !== undefined ? taLength.call(out) : out.length;
-  if (len !== n) throw wrongLength(func, name, len, n);
-  if (tag === "BigInt64Array" || tag === "BigUint64Array") throw typeError(func, name, `an array of ${n} numbers`, out);
-  for (let i = 0; i < n; i++) out[i] = values[i];
+  if (typeof len !== "number") throw typeError(func, name, what, out);
+  // A detached typed array has length 0, so it fails here too.
+  if (len < offset + n || (offset === 0 && len !== n && tag !== undefined)) {
+    throw wrongLength(func, name, len, offset === 0 ? n : `at least ${offset + n}`);
+  }
+  return len;
+}
+
+/** Writes `values` into the user's array-like `out` of the same length (checked first). */
+export function writeInto(func, name, out, values, offset = 0) {
+  writable(func, name, out, values.length, offset);
+  try {
+    for (let i = 0; i < values.length; i++) out[offset + i] = values[i];
+  } catch (e) {
+    throw new TypeError(`${func}: could not write the result into \`${name}\`: ${e?.message ?? e}`);
+  }
   return out;
 }
 

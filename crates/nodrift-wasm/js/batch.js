@@ -1,6 +1,13 @@
 // Batch functions: one call for many elements. The arrays are copied through the staging
 // area in chunks (kept between calls: no allocation, no zero-fill, no growth of memory); the
 // lengths of the whole arrays are checked first, by the core.
+//
+// Values are not checked by the kernels that cannot fail (that would cost as much as the math,
+// and gl-matrix and three.js do not either): NaN in gives NaN out, and inputs outside what the
+// operation means, such as non-unit quaternions with components near f32::MAX, matrices whose
+// w is 0 for `transformPoints`, or numbers beyond the f32 range in a plain array, give
+// infinities or NaN, the documented result. `slerpQuats`, `slerpQuatsEach`, `quatsToEuler` and
+// `normalizeQuats` do check, and throw.
 import * as raw from "./nodrift_bg.js";
 import { F32, count, num, object, taBuffer, taByteOffset, taLength, taSet, typeError, typedArrayTag } from "./args.js";
 import { CHUNK, O, STRIDES, fail, order, slot } from "./wasm.js";
@@ -23,18 +30,33 @@ const CHECKS_VALUES = [false, false, false, false, true, true, false, false, fal
 /** The largest array a batch argument may be, in floats (what wasm32 can address). */
 const MAX_FLOATS = 2 ** 30;
 
+/** Our own view of a typed array's memory, or a TypeError naming it when it is detached. */
+function viewOf(F, name, a, C, len) {
+  // A detached array has length 0: it is then an empty array, like any other of length 0.
+  if (len === 0) return new C(0);
+  try {
+    return new C(taBuffer.call(a), taByteOffset.call(a), len);
+  } catch {
+    throw typeError(F, name, "a Float32Array that is not detached (its buffer was transferred, or it is a view of wasm memory from before memory grew: read the view again)", a);
+  }
+}
+
 /** A batch input: its length now, and how to get a Float32Array of it that no user code can change. */
 function input(F, name, a) {
   const tag = typedArrayTag(a);
-  if (tag === "Float32Array") {
-    const len = taLength.call(a);
-    return { len, get: () => new F32(taBuffer.call(a), taByteOffset.call(a), len) };
-  }
   if (tag !== undefined) {
-    if (tag === "BigInt64Array" || tag === "BigUint64Array") throw typeError(F, name, "a Float32Array or an array of numbers", a);
+    const C = tag === "Float32Array" ? F32 : TYPED[tag];
+    if (C === undefined) throw typeError(F, name, "a Float32Array or an array of numbers", a);
     const len = taLength.call(a);
-    // Other number arrays (Float64Array, ...) are converted to f32: copied, no user code.
-    return { len, get: () => copyTyped(a, tag, len) };
+    // The view is made when it is needed, after every array-like has been read (which may run
+    // user code that detaches this one): then a changed length is an error naming it.
+    const typed = () => {
+      if (taLength.call(a) !== len) throw typeError(F, name, `an array of length ${len} (it changed while the inputs were read)`, a);
+      const view = viewOf(F, name, a, C, len);
+      // Other number arrays (Float64Array, ...) are converted to f32: copied, no user code.
+      return C === F32 ? view : new F32(view);
+    };
+    return { len, typed: true, get: typed };
   }
   object(F, name, a, "a Float32Array or an array of numbers");
   const len = a.length;
@@ -62,17 +84,12 @@ function input(F, name, a) {
 const TYPED = {
   Float64Array, Int8Array, Uint8Array, Uint8ClampedArray, Int16Array, Uint16Array, Int32Array, Uint32Array,
 };
-
-function copyTyped(a, tag, len) {
-  const C = TYPED[tag] ?? (typeof Float16Array === "function" && tag === "Float16Array" ? Float16Array : undefined);
-  if (C === undefined) return new F32(0);
-  return new F32(new C(taBuffer.call(a), taByteOffset.call(a), len));
-}
+if (typeof Float16Array === "function") TYPED.Float16Array = Float16Array;
 
 /** The Float32Array `out`, as our own view of its memory. */
 function output(F, out) {
   if (typedArrayTag(out) !== "Float32Array") throw typeError(F, "out", "a Float32Array", out);
-  return new F32(taBuffer.call(out), taByteOffset.call(out), taLength.call(out));
+  return viewOf(F, "out", out, F32, taLength.call(out));
 }
 
 /**
@@ -86,27 +103,36 @@ function output(F, out) {
  * too.
  */
 function run(F, k, outArg, names, args, t = 0, ord = 0) {
-  const outV = output(F, outArg);
+  const outLen = output(F, outArg).length;
   const ins = args.map((a, i) => input(F, names[i], a));
-  const lens = [...ins.map((x) => x.len), outV.length, 0, 0, 0];
+  const lens = [...ins.map((x) => x.len), outLen, 0, 0, 0];
   O();
   if (raw.batch_count(k, lens[0], lens[1], lens[2], lens[3]) !== 0) throw fail(F);
   const n = O()[0];
+
   const strides = STRIDES[k];
   const outStride = strides[strides.length - 1];
-  let srcs = ins.map((x) => x.get());
+  // Array-likes first (their getters are user code), typed arrays after (no user code runs).
+  const got = ins.map((x) => (x.typed ? null : x.get()));
+  let srcs = ins.map((x, i) => (x.typed ? x.get() : got[i]));
+  // Reading array-likes may have run user code that detached or shrank `out`: look again.
+  const again = output(F, outArg);
+  if (again.length !== outLen) {
+    throw typeError(F, "out", `a Float32Array of length ${outLen} (it was detached or resized while the inputs were read)`, outArg);
+  }
   // An input that overlaps `out` other than element for element is read before `out` is written.
-  const outBuf = taBuffer.call(outV);
-  const o0 = taByteOffset.call(outV);
+  const outBuf = taBuffer.call(again);
+  const o0 = taByteOffset.call(again);
   srcs = srcs.map((s, j) => {
     if (taBuffer.call(s) !== outBuf) return s;
     const s0 = taByteOffset.call(s);
-    const overlaps = s0 < o0 + 4 * outV.length && o0 < s0 + 4 * s.length;
+    const overlaps = s0 < o0 + 4 * outLen && o0 < s0 + 4 * s.length;
     return overlaps && !(s0 === o0 && strides[j] === outStride) ? new F32(s) : s;
   });
+  const target = again;
   if (n === 0) return outArg;
   if (CHECKS_VALUES[k] && n > CHUNK) chunks(F, k, n, srcs, strides, null, 0, t, ord);
-  chunks(F, k, n, srcs, strides, outV, outStride, t, ord);
+  chunks(F, k, n, srcs, strides, target, outStride, t, ord);
   return outArg;
 }
 
@@ -128,22 +154,40 @@ function chunks(F, k, n, srcs, strides, outV, outStride, t, ord) {
 /**
  * Composes `n` transforms into column-major 4x4 matrices: `out[i] = T(translations[i]) *
  * R(rotations[i]) * S(scales[i])`. `n = rotations.length / 4`.
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
  */
 export function composeTrs(out, translations, rotations, scales) {
   return run("composeTrs", COMPOSE_TRS, out, ["translations", "rotations", "scales"], [translations, rotations, scales]);
 }
 
-/** The drift-free products of `n` pairs of rotations: `out[i] = a[i] * b[i]`, renormalized. */
+/**
+ * The drift-free products of `n` pairs of rotations: `out[i] = a[i] * b[i]`, renormalized.
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
+ */
 export function mulQuats(out, a, b) {
   return run("mulQuats", MUL_QUATS, out, ["a", "b"], [a, b]);
 }
 
-/** The exact Hamilton products of `n` pairs of quaternions (not renormalized). */
+/**
+ * The exact Hamilton products of `n` pairs of quaternions (not renormalized).
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
+ */
 export function hamiltonQuats(out, a, b) {
   return run("hamiltonQuats", HAMILTON_QUATS, out, ["a", "b"], [a, b]);
 }
 
-/** Multiplies `n` pairs of column-major 4x4 matrices: `out[i] = a[i] * b[i]`. */
+/**
+ * Multiplies `n` pairs of column-major 4x4 matrices: `out[i] = a[i] * b[i]`.
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
+ */
 export function mulMat4s(out, a, b) {
   return run("mulMat4s", MUL_MAT4S, out, ["a", "b"], [a, b]);
 }
@@ -158,17 +202,32 @@ export function slerpQuatsEach(out, a, b, t) {
   return run("slerpQuatsEach", SLERP_QUATS_EACH, out, ["a", "b", "t"], [a, b, t]);
 }
 
-/** Transforms `n` points by one column-major 4x4 `matrix` (divided by w when projective). */
+/**
+ * Transforms `n` points by one column-major 4x4 `matrix` (divided by w when projective).
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
+ */
 export function transformPoints(out, matrix, points) {
   return run("transformPoints", TRANSFORM_POINTS, out, ["matrix", "points"], [matrix, points]);
 }
 
-/** Rotates `n` vectors, each by its own quaternion. */
+/**
+ * Rotates `n` vectors, each by its own quaternion.
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
+ */
 export function rotateVec3s(out, rotations, vectors) {
   return run("rotateVec3s", ROTATE_VEC3S, out, ["rotations", "vectors"], [rotations, vectors]);
 }
 
-/** Converts `n` triples of positional Euler angles in `order` into quaternions. */
+/**
+ * Converts `n` triples of positional Euler angles in `order` into quaternions.
+ *
+ * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
+ * infinities or NaN (see the top of this file).
+ */
 export function eulerToQuats(out, angles, ord = "XYZ") {
   return run("eulerToQuats", FROM_EULER, out, ["angles"], [angles], 0, order("eulerToQuats", ord));
 }

@@ -1,7 +1,7 @@
 // `Quat`: a quaternion value, four numbers in a plain JS object. Every operation is one call
 // into the core; nothing here computes.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, num, numbers, object, result, typeError } from "./args.js";
+import { F32, finite, finite32, num, numbers, object, result, typeError, writeInto } from "./args.js";
 import { I, O, fail, order } from "./wasm.js";
 
 const fround = Math.fround;
@@ -36,10 +36,18 @@ export function readQ(func, name, q) {
 
 /** Throws the error for components that are not all finite numbers. */
 function badComponents(F, x, y, z, w) {
-  finite(F, "x", x);
-  finite(F, "y", y);
-  finite(F, "z", z);
-  finite(F, "w", w);
+  finite32(F, "x", x);
+  finite32(F, "y", y);
+  finite32(F, "z", z);
+  finite32(F, "w", w);
+}
+
+/** Whether four values are numbers that are finite as f32 (no user code runs: types first). */
+function f32s(x, y, z, w) {
+  return (
+    typeof x === "number" && typeof y === "number" && typeof z === "number" && typeof w === "number" &&
+    Number.isFinite(fround(x)) && Number.isFinite(fround(y)) && Number.isFinite(fround(z)) && Number.isFinite(fround(w))
+  );
 }
 
 /** The result area's first four numbers as `out` (a new Quat when it is undefined). */
@@ -55,10 +63,14 @@ function give(func, out, o) {
 /** Writes four numbers into the quaternion-like `out`. */
 export function setQ(func, out, x, y, z, w) {
   if (out === null || typeof out !== "object") throw typeError(func, "out", "a Quat to write the result into", out);
-  out.x = x;
-  out.y = y;
-  out.z = z;
-  out.w = w;
+  try {
+    out.x = x;
+    out.y = y;
+    out.z = z;
+    out.w = w;
+  } catch (e) {
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
+  }
   return out;
 }
 
@@ -109,7 +121,7 @@ export function putMatrix(func, name, m, n) {
 export class Quat {
   /** A quaternion with the given components (default: the identity), stored as given, rounded to f32. */
   constructor(x = 0, y = 0, z = 0, w = 1) {
-    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z) && Number.isFinite(w))) badComponents("new Quat", x, y, z, w);
+    if (!f32s(x, y, z, w)) badComponents("new Quat", x, y, z, w);
     this.x = fround(x);
     this.y = fround(y);
     this.z = fround(z);
@@ -125,11 +137,19 @@ export class Quat {
   static fromArray(array, offset = 0) {
     const F = "Quat.fromArray";
     object(F, "array", array, "an array of numbers");
-    const len = array.length;
-    if (typeof len !== "number" && !ArrayBuffer.isView(array)) throw typeError(F, "array", "an array of numbers", array);
     const at = num(F, "offset", offset);
     if (!Number.isInteger(at) || at < 0) throw new RangeError(`${F}: \`offset\` must be a non-negative integer, got ${at}`);
-    const v = at === 0 ? numbers(F, "array", array, 4) : numbers(F, "array", Array.prototype.slice.call(array, at, at + 4), 4);
+    let v;
+    if (at === 0) {
+      v = numbers(F, "array", array, 4);
+    } else {
+      const all = ArrayBuffer.isView(array) ? array.length : array.length;
+      if (typeof all !== "number" || !(all >= at + 4)) {
+        throw Object.assign(new RangeError(`${F}: \`offset\` ${at} + 4 is past the end of \`array\` (length ${all})`), { code: "OUT_OF_RANGE" });
+      }
+      v = numbers(F, "array", Array.prototype.slice.call(array, at, at + 4), 4);
+    }
+    for (let i = 0; i < 4; i++) finite32(F, `array[${at + i}]`, v[i]);
     return new Quat(v[0], v[1], v[2], v[3]);
   }
 
@@ -225,23 +245,23 @@ export class Quat {
 
   /** Sets the components (rounded to f32); returns `this`. */
   set(x, y, z, w) {
-    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z) && Number.isFinite(w))) badComponents("Quat.set", x, y, z, w);
-    this.x = fround(x);
-    this.y = fround(y);
-    this.z = fround(z);
-    this.w = fround(w);
-    return this;
+    if (this === null || typeof this !== "object") notQuat("Quat.set", "this", this);
+    if (!f32s(x, y, z, w)) badComponents("Quat.set", x, y, z, w);
+    return setQ("Quat.set", this, fround(x), fround(y), fround(z), fround(w));
   }
 
   /** Copies `q` into this; returns `this`. */
   copy(q) {
+    readQ("Quat.copy", "this", this);
     readQ("Quat.copy", "q", q);
-    return this.set(qx, qy, qz, qw);
+    if (!f32s(qx, qy, qz, qw)) badComponents("Quat.copy", qx, qy, qz, qw);
+    return setQ("Quat.copy", this, fround(qx), fround(qy), fround(qz), fround(qw));
   }
 
   /** A copy. */
   clone() {
     readQ("Quat.clone", "this", this);
+    if (!f32s(qx, qy, qz, qw)) badComponents("Quat.clone", qx, qy, qz, qw);
     return new Quat(qx, qy, qz, qw);
   }
 
@@ -250,6 +270,7 @@ export class Quat {
    * chains of products do not drift (10^6 of them keep `| |q| - 1 |` below 1e-7).
    */
   mul(r, out) {
+    if (this == null) notQuat("Quat.mul", "this", this);
     const ax = this.x;
     const ay = this.y;
     const az = this.z;
@@ -374,6 +395,7 @@ export class Quat {
   /** The positional Euler angles `[a, b, c]` in `order` (default `"XYZ"`), as a Float32Array(3) or into `out`. */
   toEuler(ord = "XYZ", out = undefined) {
     const k = order("Quat.toEuler", ord);
+    if (this == null) notQuat("Quat.toEuler", "this", this);
     const x = this.x;
     const y = this.y;
     const z = this.z;
@@ -482,15 +504,11 @@ export class Quat {
   toArray(out = undefined, offset = 0) {
     const F = "Quat.toArray";
     readQ(F, "this", this);
-    if (out === undefined) return new F32([qx, qy, qz, qw]);
-    object(F, "out", out, "an array to write into");
+    const v = [qx, qy, qz, qw];
+    if (out === undefined) return new F32(v);
     const at = num(F, "offset", offset);
     if (!Number.isInteger(at) || at < 0) throw new RangeError(`${F}: \`offset\` must be a non-negative integer, got ${at}`);
-    out[at] = qx;
-    out[at + 1] = qy;
-    out[at + 2] = qz;
-    out[at + 3] = qw;
-    return out;
+    return writeInto(F, "out", out, v, at);
   }
 
   /** `[x, y, z, w]`, for `JSON.stringify`. */
@@ -507,6 +525,7 @@ export class Quat {
 }
 
 function unary(self, F, f, out) {
+  if (self == null) notQuat(F, "this", self);
   const x = self.x;
   const y = self.y;
   const z = self.z;
@@ -518,6 +537,7 @@ function unary(self, F, f, out) {
 }
 
 function interp(self, F, kind, b, t, out) {
+  if (self == null) notQuat(F, "this", self);
   const ax = self.x;
   const ay = self.y;
   const az = self.z;

@@ -8,7 +8,7 @@ import * as raw from "./nodrift_bg.js";
 import { F32, count, finite, num, numbers, object, typeError } from "./args.js";
 import { Quat, qw, qx, qy, qz, readQ, readV, vx, vy, vz } from "./quat.js";
 import { Trs } from "./trs.js";
-import { O, RATES, SOURCES, STRATEGIES, fail, wasmMemory } from "./wasm.js";
+import { O, RATES, SOURCES, STRATEGIES, describe, fail, wasmMemory } from "./wasm.js";
 
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 
@@ -18,8 +18,25 @@ function freed(F, what) {
   return e;
 }
 
+/** The TypeError for a receiver that is not an object made by the class's constructor. */
+function notMade(F, cls, self) {
+  const what = self !== null && typeof self === "object" && Object.getPrototypeOf(self)?.constructor?.name === cls
+    ? `an object that only looks like one (a copy, or made with Object.create): it has no memory of its own`
+    : describe(self);
+  return new TypeError(`${F}: \`this\` must be a ${cls} made by \`new ${cls}\`, got ${what}`);
+}
+
 const MAX_POOL = 2 ** 24;
-const poolRegistry = new FinalizationRegistry((h) => raw.pool_free(h));
+/**
+ * Frees a pool's memory and detaches every view of wasm memory (`memory.grow(0)` replaces the
+ * buffer), so that a view kept from before cannot write into memory the allocator reuses: such
+ * a view has length 0 afterwards, and writes to it go nowhere.
+ */
+function freePool(h) {
+  raw.pool_free(h);
+  wasmMemory().grow(0);
+}
+const poolRegistry = new FinalizationRegistry(freePool);
 
 /**
  * `capacity` transforms whose translations, rotations, scales and matrices live in wasm
@@ -56,7 +73,7 @@ export class TransformPool {
   }
 
   static #live(self, F) {
-    if (!(self !== null && typeof self === "object" && #h in self)) throw typeError(F, "this", "a TransformPool", self);
+    if (!(self !== null && typeof self === "object" && #h in self)) throw notMade(F, "TransformPool", self);
     if (self.#h === 0) throw freed(F, "TransformPool");
     return self;
   }
@@ -181,14 +198,14 @@ export class TransformPool {
 
   /** Frees the pool's memory; later calls throw. Calling it twice is harmless. */
   free() {
-    if (!(this !== null && typeof this === "object" && #h in this)) throw typeError("TransformPool.free", "this", "a TransformPool", this);
+    if (!(this !== null && typeof this === "object" && #h in this)) throw notMade("TransformPool.free", "TransformPool", this);
     const h = this.#h;
     if (h !== 0) {
       this.#h = 0;
       this.#views = null;
       this.#buffer = null;
       poolRegistry.unregister(this);
-      raw.pool_free(h);
+      freePool(h);
     }
   }
 }
@@ -235,7 +252,7 @@ export class DriftSimulator {
             break;
           case "source": {
             const i = SOURCES.indexOf(v);
-            if (i < 0) throw Object.assign(new Error(`${F}: \`${name}\` must be one of ${SOURCES.map((s) => `"${s}"`).join(", ")}, got ${typeof v === "string" ? `"${v}"` : typeof v}`), { code: "OUT_OF_RANGE" });
+            if (i < 0) throw Object.assign(new Error(`${F}: \`${name}\` must be one of ${SOURCES.map((s) => `"${s}"`).join(", ")}, got ${describe(v)}`), { code: "OUT_OF_RANGE" });
             p.source = i;
             break;
           }
@@ -271,7 +288,7 @@ export class DriftSimulator {
   }
 
   static #live(self, F) {
-    if (!(self !== null && typeof self === "object" && #h in self)) throw typeError(F, "this", "a DriftSimulator", self);
+    if (!(self !== null && typeof self === "object" && #h in self)) throw notMade(F, "DriftSimulator", self);
     if (self.#h === 0) throw freed(F, "DriftSimulator");
     return self.#h;
   }
@@ -297,7 +314,7 @@ export class DriftSimulator {
   static #strategy(F, s) {
     const i = STRATEGIES.indexOf(s);
     if (i < 0) {
-      throw Object.assign(new Error(`${F}: \`strategy\` must be one of ${STRATEGIES.map((x) => `"${x}"`).join(", ")}, got ${typeof s === "string" ? `"${s}"` : typeof s}`), { code: "OUT_OF_RANGE" });
+      throw Object.assign(new Error(`${F}: \`strategy\` must be one of ${STRATEGIES.map((x) => `"${x}"`).join(", ")}, got ${describe(s)}`), { code: "OUT_OF_RANGE" });
     }
     return i;
   }
@@ -352,7 +369,7 @@ export class DriftSimulator {
 
   /** Frees the simulator's memory; later calls throw. Calling it twice is harmless. */
   free() {
-    if (!(this !== null && typeof this === "object" && #h in this)) throw typeError("DriftSimulator.free", "this", "a DriftSimulator", this);
+    if (!(this !== null && typeof this === "object" && #h in this)) throw notMade("DriftSimulator.free", "DriftSimulator", this);
     const h = this.#h;
     if (h !== 0) {
       this.#h = 0;

@@ -1,6 +1,6 @@
 // `Trs`: translation, rotation and scale kept apart (the seed's `Pose`), a plain JS value.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, num, numbers, object, result } from "./args.js";
+import { F32, finite, finite32, num, numbers, object, result, typeError, writable } from "./args.js";
 import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, vx, vy, vz } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
@@ -40,16 +40,21 @@ function give(func, out, o, at = 0) {
   object(func, "out", out, "a Trs to write the result into");
   const t = out.translation;
   const s = out.scale;
-  object(func, "out.translation", t, "an array of 3 numbers");
-  object(func, "out.scale", s, "an array of 3 numbers");
   const r = out.rotation;
-  t[0] = v[0];
-  t[1] = v[1];
-  t[2] = v[2];
+  writable(func, "out.translation", t, 3);
+  writable(func, "out.scale", s, 3);
+  object(func, "out.rotation", r, "a Quat to write into");
+  try {
+    t[0] = v[0];
+    t[1] = v[1];
+    t[2] = v[2];
+    s[0] = v[7];
+    s[1] = v[8];
+    s[2] = v[9];
+  } catch (e) {
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
+  }
   setQ(func, r, v[3], v[4], v[5], v[6]);
-  s[0] = v[7];
-  s[1] = v[8];
-  s[2] = v[9];
   return out;
 }
 
@@ -62,8 +67,40 @@ function make(v) {
 }
 
 function finite3(func, name, v) {
-  for (let i = 0; i < 3; i++) finite(func, `${name}[${i}]`, v[i]);
+  for (let i = 0; i < 3; i++) finite32(func, `${name}[${i}]`, v[i]);
   return v;
+}
+
+/** Fills `self` from the parts, checked (`F` names the caller in errors). */
+function build(self, F, translation, rotation, scale) {
+  const t = finite3(F, "translation", numbers(F, "translation", translation, 3));
+  let q;
+  if (rotation === undefined) {
+    q = new Quat();
+  } else {
+    readQ(F, "rotation", rotation);
+    const r = [qx, qy, qz, qw];
+    for (let i = 0; i < 4; i++) finite32(F, `rotation.${"xyzw"[i]}`, r[i]);
+    q = new Quat(r[0], r[1], r[2], r[3]);
+  }
+  const s = finite3(F, "scale", numbers(F, "scale", scale, 3));
+  store(F, self, "translation", new F32(t));
+  store(F, self, "rotation", q);
+  store(F, self, "scale", new F32(s));
+  return self;
+}
+
+/** `self[key] = value`, or a TypeError naming the caller when `self` does not take it. */
+function store(F, self, key, value) {
+  try {
+    self[key] = value;
+  } catch (e) {
+    throw new TypeError(`${F}: could not write \`this.${key}\`: ${e?.message ?? e}`);
+  }
+}
+
+function notTrs(F, self) {
+  throw typeError(F, "this", "a Trs (an object with translation, rotation and scale)", self);
 }
 
 /**
@@ -77,15 +114,7 @@ function finite3(func, name, v) {
 export class Trs {
   /** A transform from its parts (default: the identity). */
   constructor(translation = [0, 0, 0], rotation = undefined, scale = [1, 1, 1]) {
-    const F = "new Trs";
-    this.translation = new F32(finite3(F, "translation", numbers(F, "translation", translation, 3)));
-    if (rotation === undefined) {
-      this.rotation = new Quat();
-    } else {
-      readQ(F, "rotation", rotation);
-      this.rotation = new Quat(qx, qy, qz, qw);
-    }
-    this.scale = new F32(finite3(F, "scale", numbers(F, "scale", scale, 3)));
+    build(this, "new Trs", translation, rotation, scale);
   }
 
   /** The identity transform. */
@@ -96,7 +125,7 @@ export class Trs {
   /** A transform from its parts: `translation` and `scale` arrays of 3, `rotation` a Quat. */
   static fromParts(translation, rotation, scale) {
     readQ("Trs.fromParts", "rotation", rotation);
-    return new Trs(translation, rotation, scale);
+    return build(Object.create(Trs.prototype), "Trs.fromParts", translation, rotation, scale);
   }
 
   /**
@@ -111,49 +140,65 @@ export class Trs {
   /** Sets the translation (`x, y, z` or `[x, y, z]`); returns `this`. */
   setTranslation(a, b, c) {
     const F = "Trs.setTranslation";
+    if (this == null) notTrs(F, this);
     readV(F, "translation", a, b, c);
     const v = finite3(F, "translation", [vx, vy, vz]);
-    const t = numbers(F, "this.translation", this.translation, 3) && this.translation;
-    t[0] = v[0];
-    t[1] = v[1];
-    t[2] = v[2];
+    const t = this.translation;
+    writable(F, "this.translation", t, 3);
+    try {
+      t[0] = v[0];
+      t[1] = v[1];
+      t[2] = v[2];
+    } catch (e) {
+      throw new TypeError(`${F}: could not write \`this.translation\`: ${e?.message ?? e}`);
+    }
     return this;
   }
 
   /** Sets the rotation; the scale is not read or written (bit-exact forever). Returns `this`. */
   setRotation(q) {
     const F = "Trs.setRotation";
+    if (this === null || typeof this !== "object") notTrs(F, this);
     readQ(F, "rotation", q);
-    this.rotation = new Quat(qx, qy, qz, qw);
+    if (!(Number.isFinite(Math.fround(qx)) && Number.isFinite(Math.fround(qy)) && Number.isFinite(Math.fround(qz)) && Number.isFinite(Math.fround(qw)))) {
+      for (const [k, v] of [["x", qx], ["y", qy], ["z", qz], ["w", qw]]) finite32(F, `rotation.${k}`, v);
+    }
+    store(F, this, "rotation", new Quat(qx, qy, qz, qw));
     return this;
   }
 
   /** Sets the scale (`x, y, z` or `[x, y, z]`; negative components are reflections); returns `this`. */
   setScale(a, b, c) {
     const F = "Trs.setScale";
+    if (this == null) notTrs(F, this);
     readV(F, "scale", a, b, c);
     const v = finite3(F, "scale", [vx, vy, vz]);
-    const s = numbers(F, "this.scale", this.scale, 3) && this.scale;
-    s[0] = v[0];
-    s[1] = v[1];
-    s[2] = v[2];
+    const s = this.scale;
+    writable(F, "this.scale", s, 3);
+    try {
+      s[0] = v[0];
+      s[1] = v[1];
+      s[2] = v[2];
+    } catch (e) {
+      throw new TypeError(`${F}: could not write \`this.scale\`: ${e?.message ?? e}`);
+    }
     return this;
   }
 
   /** Copies `other` into this; returns `this`. */
   copy(other) {
-    readT("Trs.copy", "other", other);
+    const F = "Trs.copy";
+    if (this === null || typeof this !== "object") notTrs(F, this);
+    readT(F, "other", other);
     const v = Array.from(T);
-    this.translation = new F32(v.slice(0, 3));
-    this.rotation = new Quat(v[3], v[4], v[5], v[6]);
-    this.scale = new F32(v.slice(7, 10));
-    return this;
+    return build(this, F, v.slice(0, 3), { x: v[3], y: v[4], z: v[5], w: v[6] }, v.slice(7, 10));
   }
 
   /** A copy (with its own arrays). */
   clone() {
     readT("Trs.clone", "this", this);
-    return make(Array.from(T));
+    const v = Array.from(T);
+    return build(Object.create(Trs.prototype), "Trs.clone", v.slice(0, 3), { x: v[3], y: v[4], z: v[5], w: v[6] }, v.slice(7, 10));
   }
 
   /** The column-major matrix `T * R * S`, a new Float32Array(16) or into `out`. */
@@ -168,17 +213,13 @@ export class Trs {
 
   /** The inverse as a Trs; throws (code `"SHEAR"`) when it is not one: see `tryInverse`, `inverseMatrix`. */
   inverse(out = undefined) {
-    const F = "Trs.inverse";
-    readT(F, "this", this);
-    const o = O();
-    if (raw.trs_inverse(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
-    return give(F, out, o);
+    return inverse(this, "Trs.inverse", out);
   }
 
   /** The inverse as a Trs, or `null` when it has shear or the scale is zero. */
   tryInverse(out = undefined) {
     try {
-      return this.inverse(out);
+      return inverse(this, "Trs.tryInverse", out);
     } catch (e) {
       if (e.code === "SHEAR" || e.code === "SINGULAR" || e.code === "ZERO_LENGTH" || e.code === "OUT_OF_RANGE") return null;
       throw e;
@@ -193,7 +234,7 @@ export class Trs {
   /** `this * other` as a Trs, or `null` when the product has shear or is singular (Rust: `Trs::try_mul`). */
   tryMul(other, out = undefined) {
     try {
-      return this.mul(other, out);
+      return pair(this, "Trs.tryMul", 0, other, 0, out);
     } catch (e) {
       if (e.code === "SHEAR" || e.code === "SINGULAR") return null;
       throw e;
@@ -213,7 +254,7 @@ export class Trs {
 
   /** Interpolates to `other`: translation and scale linearly, rotation by slerp. */
   lerp(other, t, out = undefined) {
-    return pair(this, "Trs.lerp", 2, other, num("Trs.lerp", "t", t), out);
+    return pair(this, "Trs.lerp", 2, other, finite32("Trs.lerp", "t", t), out);
   }
 
   /** `R (S p) + T` for the point (`x, y, z` or `[x, y, z]`), a new Float32Array(3) or into `out`. */
@@ -248,6 +289,13 @@ export class Trs {
     const list = (a, b) => Array.from(T.subarray(a, b), f32String).join(", ");
     return `Trs(t: [${list(0, 3)}], r: [${list(3, 7)}], s: [${list(7, 10)}])`;
   }
+}
+
+function inverse(self, F, out) {
+  readT(F, "this", self);
+  const o = O();
+  if (raw.trs_inverse(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
+  return give(F, out, o);
 }
 
 function matrixOf(self, F, f, out) {

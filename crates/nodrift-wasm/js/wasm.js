@@ -90,7 +90,6 @@ export function order(func, name) {
     lastOrderIndex = i;
     return i;
   }
-  if (i !== undefined) return i;
   if (typeof name !== "string") {
     throw new TypeError(`${func}: \`order\` must be an Euler order string like "XYZ" or "ZYX-ext", got ${describe(name)}`);
   }
@@ -108,7 +107,7 @@ export function describe(v) {
   if (typeof v === "object") {
     try {
       const name = Object.getPrototypeOf(v)?.constructor?.name;
-      return typeof name === "string" && name !== "" ? `a ${name}` : "an object";
+      return typeof name === "string" && name !== "" ? `${/^[AEIOU]/.test(name) ? "an" : "a"} ${name}` : "an object";
     } catch {
       return "an object";
     }

@@ -80,7 +80,17 @@ pub fn matrix_orthonormalize() -> u32 {
 #[wasm_bindgen]
 #[must_use]
 pub fn matrix_scale_of() -> u32 {
-    ret_vec3(finite_mat4().map(|m| matrix::scale_of(&m)))
+    ret_vec3(finite_mat4().and_then(|m| {
+        let s = matrix::scale_of(&m);
+        if s.is_finite() {
+            Ok(s)
+        } else {
+            Err(Error::OutOfRange {
+                arg: "m",
+                expected: "columns whose lengths fit in f32 (below about 3.4e38)",
+            })
+        }
+    }))
 }
 
 /// The largest |cos| between two columns.

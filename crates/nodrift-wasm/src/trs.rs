@@ -51,12 +51,12 @@ fn ret_trs(r: nodrift::Result<Trs>) -> u32 {
 }
 
 /// A vector result that overflowed f32 is an error, not infinity.
-fn fits3(v: Vec3) -> nodrift::Result<Vec3> {
+fn fits3(arg: &'static str, v: Vec3) -> nodrift::Result<Vec3> {
     if v.is_finite() {
         Ok(v)
     } else {
         Err(Error::OutOfRange {
-            arg: "point",
+            arg,
             expected: "values whose result fits in f32 (below about 3.4e38)",
         })
     }
@@ -198,11 +198,14 @@ pub fn trs_transform(
     ret_vec3(
         trs("this", tx, ty, tz, rx, ry, rz, rw, sx, sy, sz).and_then(|t| {
             let p = v3(arg, px, py, pz)?;
-            fits3(if point == 1 {
-                t.transform_point(p)
-            } else {
-                t.transform_vector(p)
-            })
+            fits3(
+                arg,
+                if point == 1 {
+                    t.transform_point(p)
+                } else {
+                    t.transform_vector(p)
+                },
+            )
         }),
     )
 }

@@ -42,7 +42,8 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() > REDUCE_MAX {
         return x.sin_cos();
     }
-    let k = (x * (2.0 / PI)).round();
+    // Ties to even: one wasm instruction (`f64.nearest`); `round` is a libm call there.
+    let k = (x * (2.0 / PI)).round_ties_even();
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_2T;
     let z = r * r;
     let s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));

@@ -170,9 +170,13 @@ pub(crate) fn check_grid(grid: f32) -> Result<()> {
 
 #[inline]
 pub(crate) fn quantize_unchecked(scale: Vec3, grid: f32) -> Vec3 {
+    // In f64: `|x| / grid` overflows f32 for large scales on a fine grid, where the snapped
+    // value itself fits.
+    #[allow(clippy::cast_possible_truncation)]
     let snap = |x: f32| {
-        let k = (x.abs() / grid).round().max(1.0);
-        (k * grid).copysign(x)
+        let g = f64::from(grid);
+        let k = (f64::from(x.abs()) / g).round().max(1.0);
+        ((k * g) as f32).copysign(x)
     };
     Vec3::new(snap(scale.x), snap(scale.y), snap(scale.z))
 }

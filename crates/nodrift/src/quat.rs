@@ -214,7 +214,17 @@ pub fn rotate_vec3(q: Quat, v: Vec3) -> Result<Vec3> {
     if !v.is_finite() {
         return Err(Error::NonFinite { arg: "v" });
     }
-    Ok(unit(q, "q")?.mul_vec3(v))
+    // In f64: the f32 formula overflows in its intermediate products for vectors near
+    // f32::MAX whose rotated result still fits.
+    let r = (unit_f64(q, "q")? * v.as_dvec3()).as_vec3();
+    if r.is_finite() {
+        Ok(r)
+    } else {
+        Err(Error::OutOfRange {
+            arg: "v",
+            expected: "a vector whose rotation fits in f32 (length below about 3.4e38)",
+        })
+    }
 }
 
 /// The rotation of `angle` radians about `axis` (Eq. 4): `q = [axis sin(angle/2), cos(angle/2)]`.

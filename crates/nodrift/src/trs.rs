@@ -142,14 +142,16 @@ impl Trs {
     #[inline]
     #[must_use]
     pub fn transform_point(&self, p: Vec3) -> Vec3 {
-        self.rotation * (self.scale * p) + self.translation
+        // In f64 and rounded once: no intermediate overflow for values near f32::MAX.
+        let v = self.rotation.as_dquat() * (self.scale.as_dvec3() * p.as_dvec3());
+        (v + self.translation.as_dvec3()).as_vec3()
     }
 
     /// `R (S v)`: a direction or offset, which translation does not move.
     #[inline]
     #[must_use]
     pub fn transform_vector(&self, v: Vec3) -> Vec3 {
-        self.rotation * (self.scale * v)
+        (self.rotation.as_dquat() * (self.scale.as_dvec3() * v.as_dvec3())).as_vec3()
     }
 
     /// Interpolates: translation and scale linearly, rotation by [`crate::interp::slerp`]
@@ -178,11 +180,14 @@ impl Trs {
         if !other.is_finite() {
             return Err(Error::NonFinite { arg: "other" });
         }
-        Ok(Self::new(
-            self.translation.lerp(other.translation, t),
-            crate::interp::slerp(self.rotation, other.rotation, t)?,
-            self.scale.lerp(other.scale, t),
-        ))
+        fits(
+            Self::new(
+                self.translation.lerp(other.translation, t),
+                crate::interp::slerp(self.rotation, other.rotation, t)?,
+                self.scale.lerp(other.scale, t),
+            ),
+            "a parameter t whose interpolated transform fits in f32",
+        )
     }
 
     /// The inverse as a matrix, in closed form: `S^-1 R^T T^-1`. Exact for every TRS (this is
@@ -290,6 +295,13 @@ impl Trs {
     /// # Ok::<(), nodrift::Error>(())
     /// ```
     pub fn inverse(&self) -> Result<Self> {
+        fits(
+            self.inverse_unchecked()?,
+            "a transform whose inverse fits in f32",
+        )
+    }
+
+    fn inverse_unchecked(&self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { arg: "self" });
         }
@@ -302,11 +314,10 @@ impl Trs {
         if s.x == s.y && s.y == s.z {
             let r = self.rotation.conjugate();
             let inv_s = 1.0 / s.x;
-            return Ok(Self::new(
-                -(r * self.translation) * inv_s,
-                r,
-                Vec3::splat(inv_s),
-            ));
+            // R^T t in f64: for a translation near f32::MAX the f32 product overflows where
+            // the result (as `inverse_matrix` gives it) fits.
+            let t = -(r.as_dquat() * self.translation.as_dvec3()) * (1.0 / f64::from(s.x));
+            return Ok(Self::new(t.as_vec3(), r, Vec3::splat(inv_s)));
         }
         if is_identity(self.rotation) {
             let inv_s = s.recip();
@@ -349,6 +360,13 @@ impl Trs {
     /// # Ok::<(), nodrift::Error>(())
     /// ```
     pub fn try_mul(&self, other: &Self) -> Result<Self> {
+        fits(
+            self.try_mul_unchecked(other)?,
+            "transforms whose product fits in f32",
+        )
+    }
+
+    fn try_mul_unchecked(&self, other: &Self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { arg: "self" });
         }
@@ -653,4 +671,16 @@ fn sub33(a: &M3, b: &M3) -> M3 {
 
 fn frobenius(a: &M3) -> f64 {
     a.iter().flatten().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// `t` when all its parts are finite: the inputs were, so infinity means an f32 overflow.
+fn fits(t: Trs, expected: &'static str) -> Result<Trs> {
+    if t.is_finite() {
+        Ok(t)
+    } else {
+        Err(Error::OutOfRange {
+            arg: "trs",
+            expected,
+        })
+    }
 }
