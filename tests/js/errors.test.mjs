@@ -123,7 +123,7 @@ test("each bad input gets an Error whose message names the problem and the argum
     // batch
     [() => composeTrs(new Float32Array(16), [0, 0, 0], [0, 0, 0, 1, 0], [1, 1, 1]), /^composeTrs: `rotations` is out of range: expected a length that is a multiple of 4/],
     [() => composeTrs(new Float32Array(15), [0, 0, 0], [0, 0, 0, 1], [1, 1, 1]), /^composeTrs: `out` has length 15, expected 16$/],
-    [() => composeTrs(new Array(16), [0, 0, 0], [0, 0, 0, 1], [1, 1, 1]), /^composeTrs: `out` must be a Float32Array, got an? Array$/],
+    [() => composeTrs(new Array(16), [0, 0, 0], [0, 0, 0, 1], [1, 1, 1]), /^composeTrs: `out` must be a Float32Array or an F32Buffer, got an? Array$/],
     [() => mulQuats(new Float32Array(4), [0, 0, 0, "1"], [0, 0, 0, 1]), /^mulQuats: `a\[3\]` must be a number, got the string "1"$/],
     [() => mulQuats(new Float32Array(4), new BigInt64Array(4), [0, 0, 0, 1]), /^mulQuats: `a` must be a Float32Array or an array of numbers/],
     [() => composeTrs(new Float32Array(16), [0, 0, 0], [0, 0, 0, 1]), /`scales` must be a Float32Array or an array of numbers, got undefined/],

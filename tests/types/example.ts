@@ -3,7 +3,7 @@
 // (resolved through package.json's `exports`), and the `@ts-expect-error` lines prove the types
 // are not `any`. tests/js/types.test.mjs checks that every runtime export appears here.
 import init, {
-  DriftSimulator, Quat, TransformPool, Trs, composeTrs, decompose, decomposePolar, eulerToQuats, hamiltonQuats,
+  DriftSimulator, F32Buffer, Quat, TransformPool, Trs, composeTrs, decompose, decomposePolar, eulerToQuats, hamiltonQuats,
   initSync, isInitialized, mulMat4s, mulQuats, normalizeQuats, orthogonalityError, orthonormalizeGramSchmidt,
   quantizeScale, quatsToEuler, rotateVec3s, scaleOf, setRotationAndScale, setRotationNaive, setRotationQuantized,
   slerpQuats, slerpQuatsEach, transformPoints,
@@ -109,8 +109,15 @@ transformPoints(pts, m, pts);
 rotateVec3s(pts, rotations, pts);
 eulerToQuats(qs2, pts, "ZYX");
 quatsToEuler(pts, qs2, "ZYX");
-// @ts-expect-error: out must be a Float32Array
+// @ts-expect-error: out must be a Float32Array or an F32Buffer
 composeTrs([], [], [], []);
+// Zero-copy: every array in wasm memory.
+const qa = new F32Buffer(4 * n);
+qa.array.set(rotations);
+const qb: F32Buffer = mulQuats(new F32Buffer(4 * n), qa, qa);
+const bufLen: number = qb.length + qb.array.length;
+qa.free();
+qb.free();
 
 // Resources: free() or `using`.
 const pool = new TransformPool(n);
@@ -141,5 +148,5 @@ sim.result("fancy");
 export {
   memory, ready, angles, v1, v2, axis, angle, len, inPlace, raw, d, flags, withThree, arr, into, json, s, scale, inv,
   product, productOut, invTrs, inv2, mm, p, dir, mid, back, eq, residual, sc, oe, qs, views, frames, source,
-  fromArr, aa1, aa2, m3, m4, arc, look, sq, tan,
+  fromArr, aa1, aa2, m3, m4, arc, look, sq, tan, bufLen,
 };

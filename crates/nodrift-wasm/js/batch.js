@@ -11,6 +11,7 @@
 import * as raw from "./nodrift_bg.js";
 import { F32, count, num, object, taBuffer, taByteOffset, taLength, taSet, typeError, typedArrayTag } from "./args.js";
 import { CHUNK, O, STRIDES, fail, order, slot } from "./wasm.js";
+import { bufferHandle, bufferView } from "./resources.js";
 
 // The kernels, in the order of `KERNELS` in crates/nodrift-wasm/src/batch.rs.
 const COMPOSE_TRS = 0;
@@ -43,6 +44,11 @@ function viewOf(F, name, a, C, len) {
 
 /** A batch input: its length now, and how to get a Float32Array of it that no user code can change. */
 function input(F, name, a) {
+  if (bufferHandle(a, F, name) !== 0) {
+    // Its view is made last, when no more user code can run (memory may grow before then).
+    const len = bufferView(a).length;
+    return { len, typed: true, get: () => bufferView(a) };
+  }
   const tag = typedArrayTag(a);
   if (tag !== undefined) {
     const C = tag === "Float32Array" ? F32 : TYPED[tag];
@@ -88,7 +94,8 @@ if (typeof Float16Array === "function") TYPED.Float16Array = Float16Array;
 
 /** The Float32Array `out`, as our own view of its memory. */
 function output(F, out) {
-  if (typedArrayTag(out) !== "Float32Array") throw typeError(F, "out", "a Float32Array", out);
+  if (bufferHandle(out, F, "out") !== 0) return bufferView(out);
+  if (typedArrayTag(out) !== "Float32Array") throw typeError(F, "out", "a Float32Array or an F32Buffer", out);
   return viewOf(F, "out", out, F32, taLength.call(out));
 }
 
@@ -109,6 +116,17 @@ function run(F, k, outArg, names, args, t = 0, ord = 0) {
   O();
   if (raw.batch_count(k, lens[0], lens[1], lens[2], lens[3]) !== 0) throw fail(F);
   const n = O()[0];
+  // Every array an F32Buffer, none of them `out`: the kernel runs on their memory, no copies.
+  const hOut = bufferHandle(outArg, F, "out");
+  const hIns = args.map((a, i) => bufferHandle(a, F, names[i]));
+  if (hOut !== 0 && hIns.every((h) => h !== 0 && h !== hOut)) {
+    if (CHECKS_VALUES[k] && n > 0) {
+      // A value error must leave `out` as it was: check through the staging area first.
+      chunks(F, k, n, ins.map((x) => x.get()), STRIDES[k], null, 0, t, ord);
+    }
+    if (raw.batch_run_direct(k, t, ord, hOut, hIns[0] ?? 0, hIns[1] ?? 0, hIns[2] ?? 0) !== 0) throw fail(F);
+    return outArg;
+  }
 
   const strides = STRIDES[k];
   const outStride = strides[strides.length - 1];

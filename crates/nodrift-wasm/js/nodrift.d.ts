@@ -312,38 +312,59 @@ export function orthogonalityError(m: ArrayLike<number>): number;
 /** `scale` snapped to the nearest non-zero multiple of `grid`. */
 export function quantizeScale(scale: Vec3Like, grid: number, out?: WritableArray): Float32Array;
 
-/** A batch input: a `Float32Array` (read in place), another number typed array or a plain array (copied). */
-export type BatchInput = ArrayLike<number>;
+/** A batch input: a `Float32Array` or an {@link F32Buffer}, another number typed array or a plain array (converted). */
+export type BatchInput = ArrayLike<number> | F32Buffer;
+
+/** A batch output: a `Float32Array` or an {@link F32Buffer}. */
+export type BatchOutput = Float32Array | F32Buffer;
+
+/**
+ * A float array that lives in wasm memory, for batch calls with no copies: every batch function
+ * accepts one wherever it accepts a `Float32Array`. When every array argument of a call is an
+ * `F32Buffer` (and `out` is not also an input) the kernel runs directly on their memory; otherwise
+ * they are read and written like `Float32Array`s. Owns wasm memory: `free()` it (or `using`).
+ */
+export class F32Buffer {
+  /** `length` zeros (an integer from 0 to 2^28). @throws RangeError (code OUT_OF_MEMORY) when memory runs out. */
+  constructor(length: number);
+  /** The number of floats. */
+  readonly length: number;
+  /** A `Float32Array` view of the buffer; read it again after calls that may grow wasm memory. */
+  readonly array: Float32Array;
+  /** Frees the buffer's memory (its views are detached); harmless twice. */
+  free(): void;
+  [Symbol.dispose](): void;
+}
 
 /**
  * Batch functions: one call for `n` elements in packed arrays (quaternions `x y z w`, vectors
  * `x y z`, column-major 4x4 matrices), `out` first as in gl-matrix. `out` must be a
- * `Float32Array`; it may be the same array as an input of the same layout. Lengths are checked
+ * `Float32Array` or an `F32Buffer`; it may be the same array as an input of the same layout. Lengths are checked
  * before anything is written (the error names the array); on any error `out` is unchanged.
  * The arrays move through a fixed staging area in wasm memory in chunks: no allocation per call.
  */
 /** `out[i] = T(translations[i]) R(rotations[i]) S(scales[i])` as column-major 4x4 (`16n` floats); `n = rotations.length / 4`. */
-export function composeTrs(out: Float32Array, translations: BatchInput, rotations: BatchInput, scales: BatchInput): Float32Array;
+export function composeTrs<T extends BatchOutput>(out: T, translations: BatchInput, rotations: BatchInput, scales: BatchInput): T;
 /** The drift-free products of rotations, `out[i] = a[i] * b[i]` renormalized (a zero product stays zero). */
-export function mulQuats(out: Float32Array, a: BatchInput, b: BatchInput): Float32Array;
+export function mulQuats<T extends BatchOutput>(out: T, a: BatchInput, b: BatchInput): T;
 /** The exact Hamilton products `out[i] = a[i] * b[i]`, not renormalized. */
-export function hamiltonQuats(out: Float32Array, a: BatchInput, b: BatchInput): Float32Array;
+export function hamiltonQuats<T extends BatchOutput>(out: T, a: BatchInput, b: BatchInput): T;
 /** `out[i] = a[i] * b[i]` of column-major 4x4 matrices. */
-export function mulMat4s(out: Float32Array, a: BatchInput, b: BatchInput): Float32Array;
+export function mulMat4s<T extends BatchOutput>(out: T, a: BatchInput, b: BatchInput): T;
 /** `out[i] = slerp(a[i], b[i], t)` along the shorter arc, within 1e-6 rad. @throws for a zero or non-finite quaternion. */
-export function slerpQuats(out: Float32Array, a: BatchInput, b: BatchInput, t: number): Float32Array;
+export function slerpQuats<T extends BatchOutput>(out: T, a: BatchInput, b: BatchInput, t: number): T;
 /** `out[i] = slerp(a[i], b[i], t[i])`. */
-export function slerpQuatsEach(out: Float32Array, a: BatchInput, b: BatchInput, t: BatchInput): Float32Array;
+export function slerpQuatsEach<T extends BatchOutput>(out: T, a: BatchInput, b: BatchInput, t: BatchInput): T;
 /** `out[i] = M p[i]` for points (`w = 1`, divided by `w` when `matrix` is projective). */
-export function transformPoints(out: Float32Array, matrix: BatchInput, points: BatchInput): Float32Array;
+export function transformPoints<T extends BatchOutput>(out: T, matrix: BatchInput, points: BatchInput): T;
 /** `out[i] = q[i] v[i] q[i]^-1`. */
-export function rotateVec3s(out: Float32Array, rotations: BatchInput, vectors: BatchInput): Float32Array;
+export function rotateVec3s<T extends BatchOutput>(out: T, rotations: BatchInput, vectors: BatchInput): T;
 /** Positional Euler angle triples of `order` (default `"XYZ"`) to quaternions. */
-export function eulerToQuats(out: Float32Array, angles: BatchInput, order?: EulerOrder): Float32Array;
+export function eulerToQuats<T extends BatchOutput>(out: T, angles: BatchInput, order?: EulerOrder): T;
 /** Quaternions to positional Euler angle triples of `order`. @throws for a zero quaternion. */
-export function quatsToEuler(out: Float32Array, quats: BatchInput, order?: EulerOrder): Float32Array;
+export function quatsToEuler<T extends BatchOutput>(out: T, quats: BatchInput, order?: EulerOrder): T;
 /** `out[i] = q[i] / |q[i]|` (in f64). @throws for a zero or non-finite quaternion. */
-export function normalizeQuats(out: Float32Array, quats: BatchInput): Float32Array;
+export function normalizeQuats<T extends BatchOutput>(out: T, quats: BatchInput): T;
 
 /**
  * `length` transforms whose parts and matrices live in wasm memory, for work on many objects

@@ -6,7 +6,7 @@
 //   trs.js        `Trs` (the seed's Pose), `decompose`, `decomposePolar`
 //   matrix.js     the seed's set-rotation strategies on 4x4 matrices
 //   batch.js      batch functions over typed arrays, copied through the staging area in chunks
-//   resources.js  `TransformPool`, `DriftSimulator`: handles to wasm memory, with `free()`
+//   resources.js  `TransformPool`, `DriftSimulator`, `F32Buffer`: handles to wasm memory, with `free()`
 export { default, initSync, isInitialized } from "./wasm.js";
 export { Quat } from "./quat.js";
 export { Trs, decompose, decomposePolar } from "./trs.js";
@@ -18,4 +18,4 @@ export {
   composeTrs, eulerToQuats, hamiltonQuats, mulMat4s, mulQuats, normalizeQuats, quatsToEuler, rotateVec3s, slerpQuats,
   slerpQuatsEach, transformPoints,
 } from "./batch.js";
-export { DriftSimulator, TransformPool } from "./resources.js";
+export { DriftSimulator, F32Buffer, TransformPool } from "./resources.js";

@@ -379,3 +379,90 @@ export class DriftSimulator {
   }
 }
 if (dispose) DriftSimulator.prototype[dispose] = DriftSimulator.prototype.free;
+
+const MAX_BUFFER = 2 ** 28;
+
+/** The handle of a live F32Buffer, 0 for anything else (throws for a freed one). */
+export let bufferHandle;
+/** A fresh view of a live F32Buffer's memory. */
+export let bufferView;
+const bufferRegistry = new FinalizationRegistry(freeBuffer);
+
+/** Frees a buffer's memory and detaches every view of wasm memory (as `freePool`). */
+function freeBuffer(h) {
+  raw.buffer_free(h);
+  wasmMemory().grow(0);
+}
+
+/**
+ * A float array in wasm memory, for batch calls with no copies: every batch function accepts
+ * an `F32Buffer` wherever it accepts a `Float32Array`. When every array argument of a call is an
+ * `F32Buffer` the kernel runs directly on their memory; otherwise the buffers are read and
+ * written like any `Float32Array`. `array` is a view of the memory: read it again after any
+ * call that may grow memory (any allocation), as with `TransformPool`. Owns wasm memory:
+ * `free()` it (or `using`).
+ */
+export class F32Buffer {
+  #h = 0;
+  #len = 0;
+  #ptr = 0;
+  #view = null;
+
+  /** A buffer of `length` zeros (an integer from 0 to 2^28). */
+  constructor(length) {
+    const F = "new F32Buffer";
+    const n = count(F, "length", length, MAX_BUFFER);
+    O();
+    const h = raw.buffer_new(n);
+    if (h === 0) throw fail(F);
+    if (raw.buffer_ptr(h) !== 0) throw fail(F);
+    this.#ptr = O()[0];
+    this.#h = h;
+    this.#len = n;
+    bufferRegistry.register(this, h, this);
+  }
+
+  static #live(self, F) {
+    if (!(self !== null && typeof self === "object" && #h in self)) throw notMade(F, "F32Buffer", self);
+    if (self.#h === 0) throw freed(F, "F32Buffer");
+    return self;
+  }
+
+  /** The number of floats. */
+  get length() {
+    return F32Buffer.#live(this, "F32Buffer.length").#len;
+  }
+
+  /** A Float32Array view of the buffer (re-made when wasm memory has grown). */
+  get array() {
+    F32Buffer.#live(this, "F32Buffer.array");
+    if (this.#view === null || this.#view.length !== this.#len) {
+      this.#view = new F32(wasmMemory().buffer, this.#ptr, this.#len);
+    }
+    return this.#view;
+  }
+
+  static {
+    // For the batch functions, which must reach the handle and memory of a buffer without
+    // going through properties a user could redefine on the instance.
+    bufferHandle = (v, F, name) => {
+      if (v === null || typeof v !== "object" || !(#h in v)) return 0;
+      if (v.#h === 0) throw freed(`${F}: \`${name}\``, "F32Buffer");
+      return v.#h;
+    };
+    bufferView = (v) => new F32(wasmMemory().buffer, v.#ptr, v.#len);
+  }
+
+  /** Frees the buffer's memory; later calls throw. Calling it twice is harmless. */
+  free() {
+    if (!(this !== null && typeof this === "object" && #h in this)) throw notMade("F32Buffer.free", "F32Buffer", this);
+    const h = this.#h;
+    if (h !== 0) {
+      this.#h = 0;
+      this.#view = null;
+      bufferRegistry.unregister(this);
+      freeBuffer(h);
+    }
+  }
+}
+if (dispose) F32Buffer.prototype[dispose] = F32Buffer.prototype.free;

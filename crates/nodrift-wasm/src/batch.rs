@@ -26,7 +26,7 @@ const SLOT: usize = 16 * CHUNK;
 const SLOTS: usize = 4;
 
 /// The kernels by the index JS passes (the order of the JS layer's table in `js/batch.js`).
-const KERNELS: [Kernel; 11] = [
+pub(crate) const KERNELS: [Kernel; 11] = [
     Kernel::ComposeTrs,
     Kernel::MulQuats,
     Kernel::HamiltonQuats,
@@ -154,26 +154,36 @@ pub fn batch_run(kernel: u32, n: u32, t: f32, order_index: u32) -> u32 {
         }
         let part = |slot, i: usize| take(slot, ins.get(i).copied().unwrap_or(0), n);
         let out = &mut out[..os[0] * n];
-        let r = match k {
-            Kernel::ComposeTrs => batch::compose_trs(part(a, 0), part(b, 1), part(c, 2), out),
-            Kernel::MulQuats => batch::mul_quats(part(a, 0), part(b, 1), out),
-            Kernel::HamiltonQuats => batch::hamilton_quats(part(a, 0), part(b, 1), out),
-            Kernel::MulMat4s => batch::mul_mat4s(part(a, 0), part(b, 1), out),
-            Kernel::SlerpQuats => batch::slerp_quats(part(a, 0), part(b, 1), t, out),
-            Kernel::SlerpQuatsEach => {
-                batch::slerp_quats_each(part(a, 0), part(b, 1), part(c, 2), out)
-            }
-            Kernel::TransformPoints => batch::transform_points(part(a, 0), part(b, 1), out),
-            Kernel::RotateVec3s => batch::rotate_vec3s(part(a, 0), part(b, 1), out),
-            Kernel::FromEuler => {
-                order(order_index).and_then(|o| batch::from_euler(o, part(a, 0), out))
-            }
-            Kernel::ToEuler => order(order_index).and_then(|o| batch::to_euler(o, part(a, 0), out)),
-            Kernel::NormalizeQuats => batch::normalize_quats(part(a, 0), out),
-        };
+        let r = run_kernel(k, part(a, 0), part(b, 1), part(c, 2), out, t, order_index);
         match r {
             Ok(()) => 0,
             Err(e) => fail(e),
         }
     })
+}
+
+/// Runs kernel `k` on its slice arguments in order (`c` unused for two-input kernels, `b` and
+/// `c` for one-input kernels), writing `out`.
+pub(crate) fn run_kernel(
+    k: Kernel,
+    a: &[f32],
+    b: &[f32],
+    c: &[f32],
+    out: &mut [f32],
+    t: f32,
+    order_index: u32,
+) -> nodrift::Result<()> {
+    match k {
+        Kernel::ComposeTrs => batch::compose_trs(a, b, c, out),
+        Kernel::MulQuats => batch::mul_quats(a, b, out),
+        Kernel::HamiltonQuats => batch::hamilton_quats(a, b, out),
+        Kernel::MulMat4s => batch::mul_mat4s(a, b, out),
+        Kernel::SlerpQuats => batch::slerp_quats(a, b, t, out),
+        Kernel::SlerpQuatsEach => batch::slerp_quats_each(a, b, c, out),
+        Kernel::TransformPoints => batch::transform_points(a, b, out),
+        Kernel::RotateVec3s => batch::rotate_vec3s(a, b, out),
+        Kernel::FromEuler => order(order_index).and_then(|o| batch::from_euler(o, a, out)),
+        Kernel::ToEuler => order(order_index).and_then(|o| batch::to_euler(o, a, out)),
+        Kernel::NormalizeQuats => batch::normalize_quats(a, out),
+    }
 }

@@ -20,6 +20,7 @@
 //! which JS would see as `RuntimeError: unreachable`.
 
 pub mod batch;
+pub mod buffer;
 pub mod drift;
 pub mod io;
 pub mod matrix;

@@ -10,6 +10,7 @@ use nodrift::Error;
 use nodrift::batch;
 use wasm_bindgen::prelude::*;
 
+use crate::buffer::Aligned;
 use crate::io::{fail, put64, status};
 use crate::slab::Slab;
 
@@ -19,42 +20,8 @@ pub const MAX_CAPACITY: usize = 1 << 24;
 /// Floats per transform in all four columns.
 const FLOATS_PER_TRANSFORM: usize = 3 + 4 + 3 + 16;
 
-/// Storage for `len` floats whose first one is 16-byte aligned.
-struct Column {
-    buf: Vec<f32>,
-    start: usize,
-    len: usize,
-}
-
-impl Column {
-    /// `n` copies of `fill`, or `OutOfMemory`.
-    fn new(n: usize, fill: &[f32]) -> nodrift::Result<Self> {
-        let len = n * fill.len();
-        let mut buf = Vec::new();
-        // Up to 3 floats of slack put the start on a 16-byte boundary (the allocator gives 8).
-        buf.try_reserve_exact(len + 3)
-            .map_err(|_| Error::OutOfMemory {
-                bytes: 4 * (len + 3),
-            })?;
-        buf.resize(len + 3, 0.0);
-        let start = (4 - (buf.as_ptr() as usize / 4) % 4) % 4;
-        for chunk in buf[start..start + len].chunks_exact_mut(fill.len()) {
-            chunk.copy_from_slice(fill);
-        }
-        Ok(Self { buf, start, len })
-    }
-
-    fn get(&self) -> &[f32] {
-        &self.buf[self.start..self.start + self.len]
-    }
-
-    fn get_mut(&mut self) -> &mut [f32] {
-        &mut self.buf[self.start..self.start + self.len]
-    }
-}
-
 struct Pool {
-    columns: [Column; 4],
+    columns: [Aligned; 4],
 }
 
 const IDENTITY_MAT4: [f32; 16] = [
@@ -80,10 +47,10 @@ pub fn pool_new(capacity: u32) -> u32 {
     let make = || -> nodrift::Result<Pool> {
         Ok(Pool {
             columns: [
-                Column::new(n, &[0.0; 3])?,
-                Column::new(n, &[0.0, 0.0, 0.0, 1.0])?,
-                Column::new(n, &[1.0; 3])?,
-                Column::new(n, &IDENTITY_MAT4)?,
+                Aligned::new(3 * n, &[0.0; 3])?,
+                Aligned::new(4 * n, &[0.0, 0.0, 0.0, 1.0])?,
+                Aligned::new(3 * n, &[1.0; 3])?,
+                Aligned::new(16 * n, &IDENTITY_MAT4)?,
             ],
         })
     };
