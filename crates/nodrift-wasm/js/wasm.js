@@ -123,7 +123,6 @@ function setup(exports) {
   inPtr = glue.io_in_ptr();
   ioLen = glue.io_len();
   stagingPtr = glue.batch_staging_ptr();
-  if (stagingPtr === 0) throw fail("init");
   refresh();
   glue.batch_layout();
   [CHUNK, SLOT] = [outView[0], outView[1]];
@@ -132,21 +131,15 @@ function setup(exports) {
     if (n === 0) break;
     STRIDES.push(Array.from(O().subarray(0, n)));
   }
+  // Names cross as character codes in the result area (no allocation at init: see io.rs).
+  const name = (n) => String.fromCharCode(...O().subarray(0, n));
   for (let i = 0, n = glue.euler_order_count(); i < n; i++) {
-    const name = glue.euler_order_name(i);
-    EULER_ORDERS.push(name);
-    orderIndex.set(name, i);
+    const s = name(glue.euler_order_name(i));
+    EULER_ORDERS.push(s);
+    orderIndex.set(s, i);
   }
-  for (let i = 0; ; i++) {
-    const s = glue.drift_strategy_name(i);
-    if (s === "") break;
-    STRATEGIES.push(s);
-  }
-  for (let i = 0; ; i++) {
-    const s = glue.drift_source_name(i);
-    if (s === "") break;
-    SOURCES.push(s);
-  }
+  for (let i = 0, n; (n = glue.drift_strategy_name(i)) > 0; i++) STRATEGIES.push(name(n));
+  for (let i = 0, n; (n = glue.drift_source_name(i)) > 0; i++) SOURCES.push(name(n));
   const nRates = glue.drift_rates();
   RATES.push(...O().subarray(0, nRates));
   instance = Object.freeze({ memory });

@@ -41,26 +41,17 @@ pub(crate) const KERNELS: [Kernel; 11] = [
 ];
 
 thread_local! {
-    static STAGING: RefCell<Vec<f32>> = const { RefCell::new(Vec::new()) };
+    /// A static array rather than a `Vec`: it is part of the module's initial memory, so
+    /// `init` allocates nothing and never grows (and so detaches) memory.
+    static STAGING: RefCell<[f32; SLOTS * SLOT]> = const { RefCell::new([0.0; SLOTS * SLOT]) };
 }
 
 /// The address of the staging area (`4 * 16 * CHUNK` floats: slots 0, 1 and 2 for the
-/// inputs, slot 3 for the output), allocating it on the first call; 0 with the error kept
-/// when memory runs out.
+/// inputs, slot 3 for the output).
 #[wasm_bindgen]
 #[must_use]
 pub fn batch_staging_ptr() -> usize {
-    STAGING.with_borrow_mut(|s| {
-        if s.is_empty() {
-            let n = SLOTS * SLOT;
-            if s.try_reserve_exact(n).is_err() {
-                fail(Error::OutOfMemory { bytes: 4 * n });
-                return 0;
-            }
-            s.resize(n, 0.0);
-        }
-        s.as_ptr() as usize
-    })
+    STAGING.with(|s| s.as_ptr() as usize)
 }
 
 /// Elements per chunk ([`CHUNK`]) and floats per slot, in the output area.
@@ -137,12 +128,6 @@ pub fn batch_run(kernel: u32, n: u32, t: f32, order_index: u32) -> u32 {
         return fail(unknown_kernel());
     };
     STAGING.with_borrow_mut(|s| {
-        if s.len() < SLOTS * SLOT {
-            return fail(Error::OutOfRange {
-                arg: "staging",
-                expected: "the staging area allocated by init()",
-            });
-        }
         let (inputs, out) = s.split_at_mut(3 * SLOT);
         let (a, rest) = inputs.split_at(SLOT);
         let (b, c) = rest.split_at(SLOT);

@@ -7,7 +7,7 @@ use nodrift::drift::{Params, RATES, RotationSource, Simulator, Strategy};
 use nodrift::glam::Vec3;
 use wasm_bindgen::prelude::*;
 
-use crate::io::{fail, put64};
+use crate::io::{fail, put_name, put64};
 use crate::slab::Slab;
 
 struct Entry {
@@ -20,24 +20,20 @@ thread_local! {
     static SIMS: RefCell<Slab<Entry>> = const { RefCell::new(Slab::new()) };
 }
 
-/// The name of strategy `i` in the seed's order (`""` past the end).
+/// The name of strategy `i` in the seed's order as bytes in the result area; returns its
+/// length (0 past the end).
 #[wasm_bindgen]
 #[must_use]
-pub fn drift_strategy_name(i: u32) -> String {
-    Strategy::ALL
-        .get(i as usize)
-        .map_or("", |s| s.name())
-        .to_owned()
+pub fn drift_strategy_name(i: u32) -> u32 {
+    put_name(Strategy::ALL.get(i as usize).map_or("", |s| s.name()))
 }
 
-/// The name of rotation source `i` (`""` past the end).
+/// The name of rotation source `i` as bytes in the result area; returns its length (0 past
+/// the end).
 #[wasm_bindgen]
 #[must_use]
-pub fn drift_source_name(i: u32) -> String {
-    RotationSource::ALL
-        .get(i as usize)
-        .map_or("", |s| s.name())
-        .to_owned()
+pub fn drift_source_name(i: u32) -> u32 {
+    put_name(RotationSource::ALL.get(i as usize).map_or("", |s| s.name()))
 }
 
 /// The rates of the seed's table, into the output area; returns how many.

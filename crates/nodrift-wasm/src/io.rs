@@ -59,6 +59,23 @@ pub fn error_code() -> String {
     LAST_ERROR.with_borrow(|e| e.as_ref().map_or("", nodrift::Error::code).to_owned())
 }
 
+/// Writes the bytes of an ASCII name into the result area (one per number, up to [`IO_LEN`])
+/// and returns how many: names cross as numbers, so that reading them at `init` allocates
+/// nothing (no allocation means no memory growth, which would detach every `ArrayBuffer` view
+/// in the page and make V8 check typed-array accesses everywhere from then on).
+pub(crate) fn put_name(name: &str) -> u32 {
+    let bytes = name.as_bytes();
+    let n = bytes.len().min(IO_LEN);
+    OUT.with(|o| {
+        for (o, b) in o.iter().zip(&bytes[..n]) {
+            o.set(f64::from(*b));
+        }
+    });
+    #[allow(clippy::cast_possible_truncation)]
+    let n = n as u32;
+    n
+}
+
 /// Keeps `e` for JS and returns the failure status.
 #[cold]
 #[inline(never)]

@@ -8,7 +8,8 @@ use nodrift::{Error, interp, quat};
 use wasm_bindgen::prelude::*;
 
 use crate::io::{
-    fail, finite_quat, in_array, in_mat3, in_mat4, put, ret_f32, ret_mat4, ret_quat, ret_vec3, v3,
+    fail, finite_quat, in_array, in_mat3, in_mat4, put, put_name, ret_f32, ret_mat4, ret_quat,
+    ret_vec3, v3,
 };
 
 /// A quaternion from its components, or `NonFinite` naming `arg`.
@@ -36,11 +37,22 @@ pub fn euler_order_count() -> u32 {
     EulerOrder::ALL.len() as u32
 }
 
-/// The name of Euler order `i` (`"XYZ"`, ..., `"ZYZ-ext"`), or `""` past the end.
+/// The name of Euler order `i` (`"XYZ"`, ..., `"ZYZ-ext"`) as bytes in the result area;
+/// returns its length (0 past the end).
 #[wasm_bindgen]
 #[must_use]
-pub fn euler_order_name(i: u32) -> String {
-    order(i).map(|o| o.to_string()).unwrap_or_default()
+pub fn euler_order_name(i: u32) -> u32 {
+    let Ok(o) = order(i) else { return 0 };
+    let mut name = [0u8; 7];
+    for (b, a) in name.iter_mut().zip(o.axes()) {
+        *b = a.letter() as u8;
+    }
+    if o.is_extrinsic() {
+        name[3..].copy_from_slice(b"-ext");
+        put_name(core::str::from_utf8(&name).unwrap_or_default())
+    } else {
+        put_name(core::str::from_utf8(&name[..3]).unwrap_or_default())
+    }
 }
 
 /// The index of the order `name` parses to (letters in either case, `-ext` suffix), or -1

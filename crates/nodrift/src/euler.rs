@@ -49,7 +49,10 @@ impl Axis {
         }
     }
 
-    const fn letter(self) -> char {
+    /// The axis's letter, `'X'`, `'Y'` or `'Z'`.
+    #[inline]
+    #[must_use]
+    pub const fn letter(self) -> char {
         match self {
             Self::X => 'X',
             Self::Y => 'Y',
