@@ -10,7 +10,7 @@
 // `normalizeQuats` do check, and throw.
 import * as raw from "./nodrift_bg.js";
 import { F32, count, num, object, taBuffer, taByteOffset, taLength, taSet, typeError, typedArrayTag } from "./args.js";
-import { CHUNK, O, STRIDES, fail, order, slot } from "./wasm.js";
+import { CHECKS_VALUES, CHUNK, O, STRIDES, fail, order, slot } from "./wasm.js";
 import { bufferHandle, bufferView } from "./resources.js";
 
 // The kernels, in the order of `KERNELS` in crates/nodrift-wasm/src/batch.rs.
@@ -25,8 +25,6 @@ const ROTATE_VEC3S = 7;
 const FROM_EULER = 8;
 const TO_EULER = 9;
 const NORMALIZE_QUATS = 10;
-/** Kernels that reject values (zero or non-finite quaternions): see `run`. */
-const CHECKS_VALUES = [false, false, false, false, true, true, false, false, false, true, true];
 
 /** The largest array a batch argument may be, in floats (what wasm32 can address). */
 const MAX_FLOATS = 2 ** 30;
@@ -105,9 +103,9 @@ function output(F, out) {
  * Lengths are checked before anything is copied (the core's rules and messages); then every
  * user-supplied value is read (array-likes are copied, which may run user code), and only
  * then does the copying through the staging area start, during which no user code runs. On a
- * length error `out` is untouched; a kernel that rejects values (a zero quaternion in
- * `slerpQuats`, ...) is first run over all chunks without writing, so `out` is untouched then
- * too.
+ * length error `out` is untouched; for a kernel that rejects values (a zero quaternion in
+ * `slerpQuats`, ...) the values of all chunks are checked by the core first (no computing), so
+ * `out` is untouched then too.
  */
 function run(F, k, outArg, names, args, t = 0, ord = 0) {
   const outLen = output(F, outArg).length;
@@ -120,10 +118,8 @@ function run(F, k, outArg, names, args, t = 0, ord = 0) {
   const hOut = bufferHandle(outArg, F, "out");
   const hIns = args.map((a, i) => bufferHandle(a, F, names[i]));
   if (hOut !== 0 && hIns.every((h) => h !== 0 && h !== hOut)) {
-    if (CHECKS_VALUES[k] && n > 0) {
-      // A value error must leave `out` as it was: check through the staging area first.
-      chunks(F, k, n, ins.map((x) => x.get()), STRIDES[k], null, 0, t, ord);
-    }
+    // A value error must leave `out` as it was: check the values first, then compute.
+    if (CHECKS_VALUES[k] && raw.batch_check_direct(k, t, hIns[0] ?? 0, hIns[1] ?? 0, hIns[2] ?? 0) !== 0) throw fail(F);
     if (raw.batch_run_direct(k, t, ord, hOut, hIns[0] ?? 0, hIns[1] ?? 0, hIns[2] ?? 0) !== 0) throw fail(F);
     return outArg;
   }
@@ -154,6 +150,7 @@ function run(F, k, outArg, names, args, t = 0, ord = 0) {
   return outArg;
 }
 
+/** Streams the batch through the staging area; with `outV` null only checks the values. */
 function chunks(F, k, n, srcs, strides, outV, outStride, t, ord) {
   for (let i = 0; i < n; i += CHUNK) {
     const m = Math.min(CHUNK, n - i);
@@ -164,8 +161,12 @@ function chunks(F, k, n, srcs, strides, outV, outStride, t, ord) {
       const from = w === 0 ? 0 : w * i;
       taSet.call(slot(j, len), new F32(taBuffer.call(s), taByteOffset.call(s) + 4 * from, len));
     }
+    if (outV === null) {
+      if (raw.batch_check(k, m, t) !== 0) throw fail(F);
+      continue;
+    }
     if (raw.batch_run(k, m, t, ord) !== 0) throw fail(F);
-    if (outV !== null) taSet.call(outV, slot(3, outStride * m), outStride * i);
+    taSet.call(outV, slot(3, outStride * m), outStride * i);
   }
 }
 

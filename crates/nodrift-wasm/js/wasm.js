@@ -29,6 +29,8 @@ export const SOURCES = [];
 export const RATES = [];
 /** Per batch kernel: the strides of its arguments, inputs then `out` (0: fixed 16 floats). */
 export const STRIDES = [];
+/** Per batch kernel: whether it rejects values (then checked before anything is written). */
+export const CHECKS_VALUES = [];
 
 const orderIndex = new Map();
 
@@ -130,6 +132,7 @@ function setup(exports) {
     const n = glue.batch_strides(k);
     if (n === 0) break;
     STRIDES.push(Array.from(O().subarray(0, n)));
+    CHECKS_VALUES.push(glue.batch_checks_values(k) === 1);
   }
   // Names cross as character codes in the result area (no allocation at init: see io.rs).
   const name = (n) => String.fromCharCode(...O().subarray(0, n));

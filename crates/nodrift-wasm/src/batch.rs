@@ -112,6 +112,46 @@ fn unknown_kernel() -> Error {
     }
 }
 
+/// Whether `kernel` rejects values (and so is checked before anything is written): 1 or 0.
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_checks_values(kernel: u32) -> u32 {
+    KERNELS
+        .get(kernel as usize)
+        .map_or(0, |k| u32::from(k.checks_values()))
+}
+
+/// Checks the values of `n <= CHUNK` elements in the staging input slots as `kernel` would,
+/// without computing or writing anything: the first pass over a batch that must leave `out`
+/// untouched when a value is rejected.
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_check(kernel: u32, n: u32, t: f32) -> u32 {
+    let n = n as usize;
+    let Some(k) = KERNELS.get(kernel as usize).copied() else {
+        return fail(unknown_kernel());
+    };
+    if n > CHUNK {
+        return fail(Error::OutOfRange {
+            arg: "n",
+            expected: "at most one chunk of elements",
+        });
+    }
+    STAGING.with_borrow(|s| {
+        let strides = k.strides();
+        let part = |i: usize| {
+            let w = strides.get(i).copied().unwrap_or(0).min(16);
+            &s[i * SLOT..i * SLOT + w * n]
+        };
+        let inputs = strides.len() - 1;
+        let arg = |i: usize| if i < inputs { part(i) } else { &[][..] };
+        match k.check_values([arg(0), arg(1), arg(2)], t) {
+            Ok(()) => 0,
+            Err(e) => fail(e),
+        }
+    })
+}
+
 /// Runs `kernel` on `n <= CHUNK` elements in the staging slots (`t`: the slerp parameter;
 /// `order_index`: the Euler order), writing slot 3.
 #[wasm_bindgen]

@@ -163,3 +163,28 @@ pub fn batch_run_direct(
         }
     })
 }
+
+/// Checks the values of buffers `h0 h1 h2` as `kernel` would (see [`crate::batch::batch_check`]).
+#[wasm_bindgen]
+#[must_use]
+pub fn batch_check_direct(kernel: u32, t: f32, h0: u32, h1: u32, h2: u32) -> u32 {
+    let Some(k) = KERNELS.get(kernel as usize).copied() else {
+        return fail(Error::OutOfRange {
+            arg: "kernel",
+            expected: "a batch kernel index",
+        });
+    };
+    BUFFERS.with_borrow(|s| {
+        let input = |h: u32| -> nodrift::Result<&[f32]> {
+            if h == 0 {
+                Ok(&[])
+            } else {
+                s.get(h).map(Aligned::get)
+            }
+        };
+        match (|| k.check_values([input(h0)?, input(h1)?, input(h2)?], t))() {
+            Ok(()) => 0,
+            Err(e) => fail(e),
+        }
+    })
+}

@@ -97,6 +97,62 @@ const VEC3S: &str = "a length that is a multiple of 3 (x, y, z per element)";
 const MAT4S: &str = "a length that is a multiple of 16 (one column-major 4x4 matrix per element)";
 
 impl Kernel {
+    /// Whether the kernel rejects values (zero or non-finite quaternions, non-finite `t`) and
+    /// can so stop part-way, with `out` partly written: slerp, Euler extraction, normalize.
+    #[inline]
+    #[must_use]
+    pub const fn checks_values(self) -> bool {
+        matches!(
+            self,
+            Self::SlerpQuats | Self::SlerpQuatsEach | Self::ToEuler | Self::NormalizeQuats
+        )
+    }
+
+    /// The error the kernel returns for these input values (inputs in the order of its slice
+    /// parameters; `t` the parameter of [`Kernel::SlerpQuats`]), found without computing the
+    /// results, so a caller can check a whole batch before writing anything. `Ok` for the
+    /// kernels that do not check values. Lengths are assumed valid (see [`Kernel::count`]).
+    ///
+    /// # Errors
+    ///
+    /// Exactly the error the kernel itself would return for the first element it rejects.
+    pub fn check_values(self, inputs: [&[f32]; 3], t: f32) -> Result<()> {
+        // A quaternion is rejected when it is not finite or all zero (its f64 length is 0).
+        let bad = |q: &[f32; 4], arg: &'static str| -> Result<()> {
+            if !q.iter().all(|v| v.is_finite()) {
+                Err(Error::NonFinite { arg })
+            } else if q.iter().all(|v| *v == 0.0) {
+                Err(Error::ZeroLength { arg })
+            } else {
+                Ok(())
+            }
+        };
+        let [a, b, c] = inputs;
+        let (a, _) = a.as_chunks::<4>();
+        let (b, _) = b.as_chunks::<4>();
+        match self {
+            Self::SlerpQuats => {
+                if !t.is_finite() {
+                    return Err(Error::NonFinite { arg: "t" });
+                }
+                a.iter().zip(b).try_for_each(|(a, b)| {
+                    bad(a, "a")?;
+                    bad(b, "b")
+                })
+            }
+            Self::SlerpQuatsEach => a.iter().zip(b).zip(c).try_for_each(|((a, b), t)| {
+                if !t.is_finite() {
+                    return Err(Error::NonFinite { arg: "t" });
+                }
+                bad(a, "a")?;
+                bad(b, "b")
+            }),
+            Self::ToEuler => a.iter().try_for_each(|q| bad(q, "q")),
+            Self::NormalizeQuats => a.iter().try_for_each(|q| bad(q, "quats")),
+            _ => Ok(()),
+        }
+    }
+
     /// Every kernel, in declaration order.
     pub const ALL: [Self; 11] = [
         Self::ComposeTrs,

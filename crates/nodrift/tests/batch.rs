@@ -486,3 +486,74 @@ fn wrong_lengths_are_errors_naming_the_argument_and_leave_out_untouched() {
     batch::mul_quats(&[], &[], &mut []).unwrap();
     batch::hamilton_quats(&[], &[], &mut []).unwrap();
 }
+
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn check_values_gives_exactly_the_kernels_error_without_computing() {
+    // Quaternions from a small set of hostile components, in every position, so zero, tiny,
+    // huge, NaN and infinite elements land at every index of four-lane blocks and the tail.
+    let parts = [0.0, -0.0, 1.0, 0.5, 1e-45, 3e38, f32::NAN, f32::INFINITY];
+    let mut seed = 7_u32;
+    let mut next = || {
+        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (seed >> 8) as usize
+    };
+    let quats = |n: usize, next: &mut dyn FnMut() -> usize| -> Vec<f32> {
+        (0..4 * n)
+            .map(|_| {
+                if next().is_multiple_of(5) {
+                    parts[next() % parts.len()]
+                } else {
+                    0.5
+                }
+            })
+            .collect()
+    };
+    let order: EulerOrder = "ZYX".parse().expect("order");
+    for round in 0..400 {
+        let n = 1 + round % 9;
+        let a = quats(n, &mut next);
+        let b = quats(n, &mut next);
+        let ts: Vec<f32> = (0..n)
+            .map(|_| [0.3, 0.0, 1.0, f32::NAN, 2.0][next() % 5])
+            .collect();
+        let t = [0.4, f32::NAN, f32::INFINITY, 1.5][round % 4];
+        let mut out = vec![0.0; 4 * n];
+        let mut out3 = vec![0.0; 3 * n];
+        let cases = [
+            (
+                Kernel::SlerpQuats,
+                batch::slerp_quats(&a, &b, t, &mut out).err(),
+                [&a[..], &b[..], &[][..]],
+            ),
+            (
+                Kernel::SlerpQuatsEach,
+                batch::slerp_quats_each(&a, &b, &ts, &mut out).err(),
+                [&a[..], &b[..], &ts[..]],
+            ),
+            (
+                Kernel::ToEuler,
+                batch::to_euler(order, &a, &mut out3).err(),
+                [&a[..], &[][..], &[][..]],
+            ),
+            (
+                Kernel::NormalizeQuats,
+                batch::normalize_quats(&a, &mut out).err(),
+                [&a[..], &[][..], &[][..]],
+            ),
+            (
+                Kernel::MulQuats,
+                batch::mul_quats(&a, &b, &mut out).err(),
+                [&a[..], &b[..], &[][..]],
+            ),
+        ];
+        for (kernel, got, inputs) in cases {
+            assert_eq!(
+                kernel.check_values(inputs, t).err(),
+                got,
+                "{kernel:?}, round {round}"
+            );
+            assert_eq!(kernel.checks_values(), kernel != Kernel::MulQuats);
+        }
+    }
+}
