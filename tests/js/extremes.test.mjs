@@ -10,7 +10,7 @@ import init, {
   DriftSimulator, Quat, Trs, composeTrs, decomposePolar, mulQuats, quantizeScale, rotateVec3s, scaleOf,
   setRotationQuantized, slerpQuats, normalizeQuats,
 } from "nodrift";
-import { mat3Ref, maxDiff } from "./helpers.mjs";
+import { mat3Ref, maxDiff, finiteOrError } from "./helpers.mjs";
 
 await init();
 
@@ -18,19 +18,6 @@ const F32_MAX = 3.4028234663852886e38;
 const allFinite = (values) => Array.from(values).every(Number.isFinite);
 const flat = (r) => (r instanceof Quat ? [r.x, r.y, r.z, r.w] : r instanceof Trs ? Object.values(r.toJSON()).flat() : typeof r === "number" ? [r] : Array.from(r));
 
-/** `fn()` throws an Error with a code (not a trap), or returns only finite numbers (returned). */
-function finiteOrError(fn, what) {
-  let r;
-  try {
-    r = fn();
-  } catch (e) {
-    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap`);
-    assert.ok(e instanceof Error && typeof e.code === "string", `${what}: ${e} has no code`);
-    return null;
-  }
-  assert.ok(allFinite(flat(r)), `${what}: ${flat(r)} from finite input`);
-  return r;
-}
 
 /** The rotation of `v` by the unit quaternion `q` in f64. */
 function rotateRef(q, v) {

@@ -18,6 +18,7 @@
 //   NODRIFT_FUZZ_ONLY=Quat.slerp,composeTrs ... (only those functions; the generator differs)
 //   NODRIFT_FUZZ_TRACE=Quat.slerp ...          (print every call to that function and its outcome)
 import assert from "node:assert/strict";
+import { rng } from "./helpers.mjs";
 import { test } from "node:test";
 import * as nd from "../../dist/nodrift.js";
 
@@ -63,16 +64,6 @@ const COST_CAPS = {
 // ---------------------------------------------------------------------------------------------
 // The generator
 
-function mulberry32(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 const int = (r, n) => Math.floor(r() * n);
 const pick = (r, a) => a[int(r, a.length)];
 
@@ -215,7 +206,7 @@ const K = [];
 function kind(cat, desc, make, o = {}) {
   K.push({ id: K.length, cat, desc, make, clean: !!o.clean, valid: !!o.valid, t: o.t ?? cat, len: o.len, int: o.int, num: o.num, freed: !!o.freed });
 }
-const crng = mulberry32(SEED ^ 0x9e3779b9);
+const crng = rng(SEED ^ 0x9e3779b9);
 const randf = (lo, hi) => Math.fround(lo + (hi - lo) * crng());
 const unitQuat = () => {
   for (;;) {
@@ -1209,7 +1200,7 @@ test(`fuzz: hostile calls (seed ${SEED}) return or throw an Error naming the fun
   outer: for (let round = 0; round < CALLS_PER_FUNCTION; round++) {
     for (const t of order) {
       const st = state.get(t.key);
-      const r = mulberry32(SEED ^ Math.imul(calls + 1, 0x85ebca6b));
+      const r = rng(SEED ^ Math.imul(calls + 1, 0x85ebca6b));
       const mode = st.corpus.length === 0 ? (r() < 0.6 ? "search" : "random") : pick(r, ["random", "search", "mutate", "mutate", "mutate"]);
       const rec = capCost(r, t, mode === "search" ? searchStep(r, t, st) : mode === "mutate" ? mutate(r, t, pick(r, st.corpus)) : randomRecipe(r, t));
       const callNo = calls + 1;

@@ -124,3 +124,29 @@ export function assertThrowsNamed(fn, pattern, what = String(pattern)) {
   assert.match(thrown.message, pattern, what);
   return thrown;
 }
+
+/** The numbers of a result: a number, a Quat-like, a Trs-like or an array-like. */
+export function numbersOf(r) {
+  if (typeof r === "number") return [r];
+  if (r !== null && typeof r === "object" && "translation" in r) return [...r.translation, r.rotation.x, r.rotation.y, r.rotation.z, r.rotation.w, ...r.scale];
+  if (r !== null && typeof r === "object" && "w" in r) return [r.x, r.y, r.z, r.w];
+  return Array.from(r);
+}
+
+/**
+ * Runs `fn`: it must throw an Error with a `code` (never a wasm trap) or return only finite
+ * numbers. Returns the result, or the Error it threw.
+ */
+export function finiteOrError(fn, what) {
+  let r;
+  try {
+    r = fn();
+  } catch (e) {
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap`);
+    assert.ok(e instanceof Error && typeof e.code === "string", `${what}: ${e} has no code`);
+    return e;
+  }
+  const values = numbersOf(r);
+  assert.ok(values.every(Number.isFinite), `${what}: ${values} from finite input`);
+  return r;
+}

@@ -12,7 +12,7 @@ import init, {
   quatsToEuler, rotateVec3s, scaleOf, setRotationAndScale, setRotationNaive, setRotationQuantized, slerpQuats,
   slerpQuatsEach, transformPoints,
 } from "nodrift";
-import { maxDiff } from "./helpers.mjs";
+import { maxDiff, finiteOrError } from "./helpers.mjs";
 
 const { memory } = await init();
 const root = fileURLToPath(new URL("../..", import.meta.url));
@@ -69,20 +69,6 @@ function detach(a) {
 
 const allFinite = (values) => Array.from(values).every(Number.isFinite);
 
-/** Runs `fn`; it must throw an Error with a code (not a trap) or return only finite numbers. */
-function finiteOrThrows(fn, what) {
-  let r;
-  try {
-    r = fn();
-  } catch (e) {
-    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: wasm trap`);
-    assert.ok(e instanceof Error && typeof e.code === "string", `${what}: ${e} has no code`);
-    return e;
-  }
-  const values = typeof r === "number" ? [r] : r instanceof Quat ? [r.x, r.y, r.z, r.w] : Array.from(r);
-  assert.ok(allFinite(values), `${what}: ${values}`);
-  return r;
-}
 
 // ---- getters and valueOf that free the receiver or allocate ----
 
@@ -651,7 +637,7 @@ test("Trs.inverseMatrix of a zero scale throws SINGULAR, never NaN", () => {
   // Scales so small that the inverse overflows f32: an error, or finite values.
   for (const s of [1e-30, 1e-38, 1e-40, 1e-45]) {
     const trs = Trs.fromParts([1, 2, 3], Quat.fromAxisAngle(1, 2, 3, 1), [s, s, s]);
-    finiteOrThrows(() => trs.inverseMatrix(), `inverseMatrix of scale ${s}`);
+    finiteOrError(() => trs.inverseMatrix(), `inverseMatrix of scale ${s}`);
   }
   stillWorks();
 });
@@ -669,7 +655,7 @@ test("setRotationNaive on a matrix with a 3e38 column: finite values or an error
         ["orthonormalizeGramSchmidt", (x) => orthonormalizeGramSchmidt(x)],
       ]) {
         const x = before.slice();
-        const r = finiteOrThrows(() => run(x), `${name} of column ${c} = ${column}`);
+        const r = finiteOrError(() => run(x), `${name} of column ${c} = ${column}`);
         if (r instanceof Error) assert.deepEqual(x, before, `${name}: the matrix was changed before the error`);
         else assert.equal(r, x, "in place");
       }
@@ -695,7 +681,7 @@ test("q.dot(r), q.mul(r), q.length() of quaternions with 3e38 components are fin
       for (const [name, run] of [["angleTo", () => a.angleTo(b)], ["slerp", () => a.slerp(b, 0.3)], ["nlerp", () => a.nlerp(b, 0.3)],
         ["normalize", () => a.normalize()], ["toMat4", () => a.toMat4()], ["toEuler", () => a.toEuler("ZXZ")], ["pow", () => a.pow(0.5)],
         ["rotateVec3", () => a.rotateVec3(1, 0, 0)], ["hamilton", () => a.hamilton(b)], ["equals", () => Number(a.equals(b))]]) {
-        finiteOrThrows(run, `${a}.${name}`);
+        finiteOrError(run, `${a}.${name}`);
       }
     }
   }

@@ -13,6 +13,13 @@ export let qy = 0;
 export let qz = 0;
 export let qw = 1;
 
+// What `raw.quat_pair` computes (see crates/nodrift-wasm/src/quat.rs).
+const MUL = 0;
+const HAMILTON = 1;
+const DOT = 2;
+const ANGLE = 3;
+const EQUALS = 4;
+
 /** Throws the TypeError for an argument that is not a quaternion-like object. */
 function notQuat(func, name, q) {
   throw typeError(func, name, "a Quat (an object with numbers x, y, z, w)", q);
@@ -178,40 +185,22 @@ export class Quat {
 
   /** The rotation of a column-major 3x3 matrix (9 numbers). */
   static fromMat3(m) {
-    const F = "Quat.fromMat3";
-    putMatrix(F, "m", m, 9);
-    const o = O();
-    if (raw.quat_from_mat3() !== 0) throw fail(F);
-    return give(F, undefined, o);
+    return fromMatrix("Quat.fromMat3", 9, m, raw.quat_from_mat3);
   }
 
   /** The rotation of the upper 3x3 of a column-major 4x4 matrix (16 numbers). */
   static fromMat4(m) {
-    const F = "Quat.fromMat4";
-    putMatrix(F, "m", m, 16);
-    const o = O();
-    if (raw.quat_from_mat4() !== 0) throw fail(F);
-    return give(F, undefined, o);
+    return fromMatrix("Quat.fromMat4", 16, m, raw.quat_from_mat4);
   }
 
   /** The shortest rotation turning direction `from` onto direction `to` (arrays of 3). */
   static fromRotationArc(from, to) {
-    const F = "Quat.fromRotationArc";
-    const f = numbers(F, "from", from, 3);
-    const t = numbers(F, "to", to, 3);
-    const o = O();
-    if (raw.quat_from_rotation_arc(f[0], f[1], f[2], t[0], t[1], t[2]) !== 0) throw fail(F);
-    return give(F, undefined, o);
+    return fromVectors("Quat.fromRotationArc", 0, ["from", "to"], from, to);
   }
 
   /** The rotation turning `+Z` onto `forward` with `+Y` as close to `up` as it can. */
   static lookRotation(forward, up) {
-    const F = "Quat.lookRotation";
-    const f = numbers(F, "forward", forward, 3);
-    const u = numbers(F, "up", up, 3);
-    const o = O();
-    if (raw.quat_look_rotation(f[0], f[1], f[2], u[0], u[1], u[2]) !== 0) throw fail(F);
-    return give(F, undefined, o);
+    return fromVectors("Quat.lookRotation", 1, ["forward", "up"], forward, up);
   }
 
   /** Squad between `q1` (t = 0) and `q2` (t = 1) with neighbours `q0` and `q3`. */
@@ -283,22 +272,14 @@ export class Quat {
     const bw = r.w;
     if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat("Quat.mul", "r", r);
     const o = O();
-    if (raw.quat_mul(ax, ay, az, aw, bx, by, bz, bw) !== 0) throw fail("Quat.mul");
+    if (raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0) !== 0) throw fail("Quat.mul");
     return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ("Quat.mul", out, o[0], o[1], o[2], o[3]);
   }
 
   /** The exact Hamilton product `this * r` of any two quaternions (not renormalized). */
   hamilton(r, out = undefined) {
-    const F = "Quat.hamilton";
-    readQ(F, "this", this);
-    const ax = qx;
-    const ay = qy;
-    const az = qz;
-    const aw = qw;
-    readQ(F, "r", r);
-    const o = O();
-    if (raw.quat_hamilton(ax, ay, az, aw, qx, qy, qz, qw) !== 0) throw fail(F);
-    return give(F, out, o);
+    const o = pair(this, "Quat.hamilton", HAMILTON, r, "r", 0);
+    return give("Quat.hamilton", out, o);
   }
 
   /** The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion. */
@@ -338,44 +319,19 @@ export class Quat {
 
   /** The 4D dot product with `r`, in f64. */
   dot(r) {
-    const F = "Quat.dot";
-    readQ(F, "this", this);
-    const ax = qx;
-    const ay = qy;
-    const az = qz;
-    const aw = qw;
-    readQ(F, "r", r);
-    const o = O();
-    if (raw.quat_dot(ax, ay, az, aw, qx, qy, qz, qw) !== 0) throw fail(F);
-    return o[0];
+    return pair(this, "Quat.dot", DOT, r, "r", 0)[0];
   }
 
   /** Whether every component is within `epsilon` (default 1e-6, finite and >= 0) of `r`'s. */
   equals(r, epsilon = 1e-6) {
     const F = "Quat.equals";
-    readQ(F, "this", this);
-    const ax = qx;
-    const ay = qy;
-    const az = qz;
-    const aw = qw;
-    readQ(F, "r", r);
     if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
-    O();
-    return raw.quat_equals(ax, ay, az, aw, qx, qy, qz, qw, epsilon) === 1;
+    return pair(this, F, EQUALS, r, "r", epsilon)[0] === 1;
   }
 
   /** The angle in radians, in `[0, pi]`, of the rotation from `this` to `b`; exact for tiny angles. */
   angleTo(b) {
-    const F = "Quat.angleTo";
-    readQ(F, "this", this);
-    const ax = qx;
-    const ay = qy;
-    const az = qz;
-    const aw = qw;
-    readQ(F, "b", b);
-    const o = O();
-    if (raw.quat_angle_to(ax, ay, az, aw, qx, qy, qz, qw) !== 0) throw fail(F);
-    return o[0];
+    return pair(this, "Quat.angleTo", ANGLE, b, "b", 0)[0];
   }
 
   /** Rotates the vector (`x, y, z` or `[x, y, z]`): `q v q^-1`, as a new Float32Array(3) or into `out`. */
@@ -553,4 +509,32 @@ function interp(self, F, kind, b, t, out) {
   const o = O();
   if (raw.quat_interp(kind, ax, ay, az, aw, bx, by, bz, bw, t) !== 0) throw fail(F);
   return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ(F, out, o[0], o[1], o[2], o[3]);
+}
+
+/** `raw.quat_pair(op)` of `self` and `r` (named `name`): the result area. */
+function pair(self, F, op, r, name, epsilon) {
+  readQ(F, "this", self);
+  const ax = qx;
+  const ay = qy;
+  const az = qz;
+  const aw = qw;
+  readQ(F, name, r);
+  const o = O();
+  if (raw.quat_pair(op, ax, ay, az, aw, qx, qy, qz, qw, epsilon) !== 0) throw fail(F);
+  return o;
+}
+
+function fromVectors(F, kind, names, a, b) {
+  const f = numbers(F, names[0], a, 3);
+  const t = numbers(F, names[1], b, 3);
+  const o = O();
+  if (raw.quat_from_vectors(kind, f[0], f[1], f[2], t[0], t[1], t[2]) !== 0) throw fail(F);
+  return give(F, undefined, o);
+}
+
+function fromMatrix(F, n, m, f) {
+  putMatrix(F, "m", m, n);
+  const o = O();
+  if (f() !== 0) throw fail(F);
+  return give(F, undefined, o);
 }

@@ -203,12 +203,12 @@ export class Trs {
 
   /** The column-major matrix `T * R * S`, a new Float32Array(16) or into `out`. */
   toMat4(out = undefined) {
-    return matrixOf(this, "Trs.toMat4", raw.trs_to_mat4, out);
+    return matrixOf(this, "Trs.toMat4", TO_MAT4, out);
   }
 
   /** The inverse (world-to-local) matrix `S^-1 R^T T^-1`; throws (`"SINGULAR"`) for a zero scale. */
   inverseMatrix(out = undefined) {
-    return matrixOf(this, "Trs.inverseMatrix", raw.trs_inverse_matrix, out);
+    return matrixOf(this, "Trs.inverseMatrix", INVERSE_MATRIX, out);
   }
 
   /** The inverse as a Trs; throws (code `"SHEAR"`) when it is not one: see `tryInverse`, `inverseMatrix`. */
@@ -291,18 +291,25 @@ export class Trs {
   }
 }
 
-function inverse(self, F, out) {
+// What `raw.trs_single` computes (see crates/nodrift-wasm/src/trs.rs).
+const TO_MAT4 = 0;
+const INVERSE_MATRIX = 1;
+const INVERSE = 2;
+
+/** `raw.trs_single(op)` of `self`: the result area. */
+function single(self, F, op) {
   readT(F, "this", self);
   const o = O();
-  if (raw.trs_inverse(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
-  return give(F, out, o);
+  if (raw.trs_single(op, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
+  return o;
 }
 
-function matrixOf(self, F, f, out) {
-  readT(F, "this", self);
-  const o = O();
-  if (f(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
-  return result(F, out, Array.from(o.subarray(0, 16)));
+function inverse(self, F, out) {
+  return give(F, out, single(self, F, INVERSE));
+}
+
+function matrixOf(self, F, op, out) {
+  return result(F, out, Array.from(single(self, F, op).subarray(0, 16)));
 }
 
 function pair(self, F, op, other, t, out) {

@@ -73,22 +73,22 @@ pub fn euler_order_parse(name: &str) -> i32 {
     }
 }
 
-/// The drift-free product of two rotations, `a * b` normalized in f64.
-#[wasm_bindgen]
-#[must_use]
-#[allow(clippy::too_many_arguments)]
-pub fn quat_mul(ax: f32, ay: f32, az: f32, aw: f32, bx: f32, by: f32, bz: f32, bw: f32) -> u32 {
-    ret_quat(quat::mul(
-        Quat::from_xyzw(ax, ay, az, aw),
-        Quat::from_xyzw(bx, by, bz, bw),
-    ))
-}
+/// What [`quat_pair`] computes from two quaternions.
+const MUL: u32 = 0;
+const HAMILTON: u32 = 1;
+const DOT: u32 = 2;
+const ANGLE: u32 = 3;
+const EQUALS: u32 = 4;
 
-/// The exact Hamilton product `a * b` of any two quaternions (not renormalized).
+/// An operation on two quaternions `a`, `b`: the drift-free product `a * b` normalized in f64
+/// (`op` 0), the exact Hamilton product (1), the dot product in f64 (2), the angle between
+/// them as rotations (3), or whether every component differs by at most `epsilon` (4: 1 or 0).
+/// The result goes to the output area.
 #[wasm_bindgen]
 #[must_use]
 #[allow(clippy::too_many_arguments)]
-pub fn quat_hamilton(
+pub fn quat_pair(
+    op: u32,
     ax: f32,
     ay: f32,
     az: f32,
@@ -97,17 +97,41 @@ pub fn quat_hamilton(
     by: f32,
     bz: f32,
     bw: f32,
+    epsilon: f32,
 ) -> u32 {
-    ret_quat(
-        q("q", ax, ay, az, aw)
-            .and_then(|a| Ok(quat::hamilton(a, q("r", bx, by, bz, bw)?)))
-            .and_then(|p| {
-                finite_quat("r", p).map_err(|_| Error::OutOfRange {
-                    arg: "r",
-                    expected: "quaternions whose product fits in f32 (below about 3.4e38)",
-                })
-            }),
-    )
+    let (a, b) = (
+        Quat::from_xyzw(ax, ay, az, aw),
+        Quat::from_xyzw(bx, by, bz, bw),
+    );
+    match op {
+        MUL => ret_quat(quat::mul(a, b)),
+        HAMILTON => ret_quat(
+            finite_quat("q", a)
+                .and_then(|a| Ok(quat::hamilton(a, finite_quat("r", b)?)))
+                .and_then(|p| {
+                    finite_quat("r", p).map_err(|_| Error::OutOfRange {
+                        arg: "r",
+                        expected: "quaternions whose product fits in f32 (below about 3.4e38)",
+                    })
+                }),
+        ),
+        DOT => match finite_quat("q", a).and_then(|a| Ok((a, finite_quat("r", b)?))) {
+            Ok((a, b)) => {
+                crate::io::put64(0, &[quat::dot(a, b)]);
+                0
+            }
+            Err(e) => fail(e),
+        },
+        ANGLE => ret_f32(quat::angle_between(a, b)),
+        EQUALS => {
+            put(&[f32::from(u8::from(a.abs_diff_eq(b, epsilon)))]);
+            0
+        }
+        _ => fail(Error::OutOfRange {
+            arg: "op",
+            expected: "0 to 4",
+        }),
+    }
 }
 
 /// The conjugate `[-x, -y, -z, w]`.
@@ -142,58 +166,6 @@ pub fn quat_length(x: f32, y: f32, z: f32, w: f32) -> u32 {
         }
         Err(e) => fail(e),
     }
-}
-
-/// The 4D dot product, in f64.
-#[wasm_bindgen]
-#[must_use]
-#[allow(clippy::too_many_arguments)]
-pub fn quat_dot(ax: f32, ay: f32, az: f32, aw: f32, bx: f32, by: f32, bz: f32, bw: f32) -> u32 {
-    match q("q", ax, ay, az, aw).and_then(|a| Ok((a, q("r", bx, by, bz, bw)?))) {
-        Ok((a, b)) => {
-            crate::io::put64(0, &[quat::dot(a, b)]);
-            0
-        }
-        Err(e) => fail(e),
-    }
-}
-
-/// Whether every component differs by at most `epsilon`: 1 or 0.
-#[wasm_bindgen]
-#[must_use]
-#[allow(clippy::too_many_arguments)]
-pub fn quat_equals(
-    ax: f32,
-    ay: f32,
-    az: f32,
-    aw: f32,
-    bx: f32,
-    by: f32,
-    bz: f32,
-    bw: f32,
-    epsilon: f32,
-) -> u32 {
-    u32::from(Quat::from_xyzw(ax, ay, az, aw).abs_diff_eq(Quat::from_xyzw(bx, by, bz, bw), epsilon))
-}
-
-/// The angle of the rotation from `a` to `b`.
-#[wasm_bindgen]
-#[must_use]
-#[allow(clippy::too_many_arguments)]
-pub fn quat_angle_to(
-    ax: f32,
-    ay: f32,
-    az: f32,
-    aw: f32,
-    bx: f32,
-    by: f32,
-    bz: f32,
-    bw: f32,
-) -> u32 {
-    ret_f32(quat::angle_between(
-        Quat::from_xyzw(ax, ay, az, aw),
-        Quat::from_xyzw(bx, by, bz, bw),
-    ))
 }
 
 /// `q v q^-1`.
@@ -390,20 +362,14 @@ pub fn quat_squad_tangent() -> u32 {
     ret_quat(interp::squad_tangent(k(0), k(1), k(2)))
 }
 
-/// The shortest rotation from direction `from` to direction `to`.
+/// The shortest rotation from direction `f` to direction `t` (`kind` 0), or the rotation
+/// turning `+Z` onto `f` with `+Y` as close to `t` as it can (1: look rotation, `t` is up).
 #[wasm_bindgen]
 #[must_use]
-pub fn quat_from_rotation_arc(fx: f32, fy: f32, fz: f32, tx: f32, ty: f32, tz: f32) -> u32 {
-    ret_quat(
-        v3("from", fx, fy, fz).and_then(|f| interp::from_rotation_arc(f, v3("to", tx, ty, tz)?)),
-    )
-}
-
-/// The rotation turning `+Z` onto `forward` with `+Y` towards `up`.
-#[wasm_bindgen]
-#[must_use]
-pub fn quat_look_rotation(fx: f32, fy: f32, fz: f32, ux: f32, uy: f32, uz: f32) -> u32 {
-    ret_quat(
-        v3("forward", fx, fy, fz).and_then(|f| interp::look_rotation(f, v3("up", ux, uy, uz)?)),
-    )
+pub fn quat_from_vectors(kind: u32, fx: f32, fy: f32, fz: f32, tx: f32, ty: f32, tz: f32) -> u32 {
+    ret_quat(if kind == 0 {
+        v3("from", fx, fy, fz).and_then(|f| interp::from_rotation_arc(f, v3("to", tx, ty, tz)?))
+    } else {
+        v3("forward", fx, fy, fz).and_then(|f| interp::look_rotation(f, v3("up", tx, ty, tz)?))
+    })
 }

@@ -62,32 +62,18 @@ fn fits3(arg: &'static str, v: Vec3) -> nodrift::Result<Vec3> {
     }
 }
 
-/// `T * R * S` column-major.
-#[wasm_bindgen]
-#[must_use]
-#[allow(clippy::too_many_arguments)]
-pub fn trs_to_mat4(
-    tx: f32,
-    ty: f32,
-    tz: f32,
-    rx: f32,
-    ry: f32,
-    rz: f32,
-    rw: f32,
-    sx: f32,
-    sy: f32,
-    sz: f32,
-) -> u32 {
-    ret_mat4(
-        trs("this", tx, ty, tz, rx, ry, rz, rw, sx, sy, sz).and_then(|t| fits("this", t.to_mat4())),
-    )
-}
+/// What [`trs_single`] computes from one transform.
+const TO_MAT4: u32 = 0;
+const INVERSE_MATRIX: u32 = 1;
+const INVERSE: u32 = 2;
 
-/// The inverse matrix `S^-1 R^T T^-1`.
+/// The matrix `T * R * S` (`op` 0), the inverse matrix `S^-1 R^T T^-1` (1), or the inverse as
+/// a transform when it is one (2), into the output area.
 #[wasm_bindgen]
 #[must_use]
 #[allow(clippy::too_many_arguments)]
-pub fn trs_inverse_matrix(
+pub fn trs_single(
+    op: u32,
     tx: f32,
     ty: f32,
     tz: f32,
@@ -99,28 +85,16 @@ pub fn trs_inverse_matrix(
     sy: f32,
     sz: f32,
 ) -> u32 {
-    ret_mat4(
-        trs("this", tx, ty, tz, rx, ry, rz, rw, sx, sy, sz).and_then(|t| t.try_inverse_matrix()),
-    )
-}
-
-/// The inverse as a transform, when it is one.
-#[wasm_bindgen]
-#[must_use]
-#[allow(clippy::too_many_arguments)]
-pub fn trs_inverse(
-    tx: f32,
-    ty: f32,
-    tz: f32,
-    rx: f32,
-    ry: f32,
-    rz: f32,
-    rw: f32,
-    sx: f32,
-    sy: f32,
-    sz: f32,
-) -> u32 {
-    ret_trs(trs("this", tx, ty, tz, rx, ry, rz, rw, sx, sy, sz).and_then(|t| t.inverse()))
+    let t = trs("this", tx, ty, tz, rx, ry, rz, rw, sx, sy, sz);
+    match op {
+        TO_MAT4 => ret_mat4(t.and_then(|t| fits("this", t.to_mat4()))),
+        INVERSE_MATRIX => ret_mat4(t.and_then(|t| t.try_inverse_matrix())),
+        INVERSE => ret_trs(t.and_then(|t| t.inverse())),
+        _ => fail(Error::OutOfRange {
+            arg: "op",
+            expected: "0, 1 or 2",
+        }),
+    }
 }
 
 /// Which product [`trs_pair`] computes.
