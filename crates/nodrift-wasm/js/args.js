@@ -135,8 +135,24 @@ export function writeInto(func, name, out, values, offset = 0) {
   return out;
 }
 
-/** A new Float32Array of `values`, or `values` written into `out` when it is given. */
-export function result(func, out, values) {
-  if (out === undefined) return new F32(values);
-  return writeInto(func, "out", out, values);
+/**
+ * The first `n` numbers of the result area `o` as a new Float32Array, or written into `out`
+ * when it is given. Index writes into a number typed array run no user code, so those are
+ * copied straight from the result area; other array-likes (whose setters may call back into
+ * nodrift and overwrite it) get the numbers read out first.
+ */
+export function result(func, out, o, n) {
+  if (out === undefined) {
+    const r = new F32(n);
+    for (let i = 0; i < n; i++) r[i] = o[i];
+    return r;
+  }
+  const tag = taTag.call(out);
+  if (tag === "Float32Array" || tag === "Float64Array") {
+    const len = taLength.call(out);
+    if (len !== n) throw wrongLength(func, "out", len, n);
+    for (let i = 0; i < n; i++) out[i] = o[i];
+    return out;
+  }
+  return writeInto(func, "out", out, Array.from(o.subarray(0, n)));
 }

@@ -56,7 +56,7 @@ export function scaleOf(m, out = undefined) {
   putMatrix(F, "m", m, 16);
   const o = O();
   if (raw.matrix_scale_of() !== 0) throw fail(F);
-  return result(F, out, [o[0], o[1], o[2]]);
+  return result(F, out, o, 3);
 }
 
 /** The largest |cos| of the angle between two columns of the upper 3x3 (0: orthogonal). */
@@ -75,7 +75,7 @@ export function quantizeScale(scale, grid, out = undefined) {
   const g = num(F, "grid", grid);
   const o = O();
   if (raw.matrix_quantize_scale(s[0], s[1], s[2], g) !== 0) throw fail(F);
-  return result(F, out, [o[0], o[1], o[2]]);
+  return result(F, out, o, 3);
 }
 
 

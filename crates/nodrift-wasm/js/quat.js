@@ -345,7 +345,7 @@ export class Quat {
     readQ(F, "this", this);
     const o = O();
     if (raw.quat_rotate_vec3(qx, qy, qz, qw, x, y, z) !== 0) throw fail(F);
-    return result(F, out, [o[0], o[1], o[2]]);
+    return result(F, out, o, 3);
   }
 
   /** The positional Euler angles `[a, b, c]` in `order` (default `"XYZ"`), as a Float32Array(3) or into `out`. */
@@ -366,7 +366,7 @@ export class Quat {
       e[2] = o[2];
       return e;
     }
-    return result("Quat.toEuler", out, [o[0], o[1], o[2]]);
+    return result("Quat.toEuler", out, o, 3);
   }
 
   /** Whether this rotation is at gimbal lock in `order` (middle angle within 1e-3 rad of singular). */
@@ -396,7 +396,7 @@ export class Quat {
     readQ(F, "this", this);
     const o = O();
     if (raw.quat_to_mat3(qx, qy, qz, qw) !== 0) throw fail(F);
-    return result(F, out, Array.from(o.subarray(0, 9)));
+    return result(F, out, o, 9);
   }
 
   /** The rotation matrix as a column-major 4x4 (no translation), a new Float32Array(16) or into `out`. */
@@ -405,7 +405,7 @@ export class Quat {
     readQ(F, "this", this);
     const o = O();
     if (raw.quat_to_mat4(qx, qy, qz, qw) !== 0) throw fail(F);
-    return result(F, out, Array.from(o.subarray(0, 16)));
+    return result(F, out, o, 16);
   }
 
   /** The axis (unit Float32Array(3)) and angle (radians, in `[0, pi]`). */

@@ -249,7 +249,7 @@ export class Trs {
     readT(F, "other", other);
     const o = O();
     if (raw.trs_pair(1, ...a, ...T, 0) !== 0) throw fail(F);
-    return result(F, out, Array.from(o.subarray(0, 16)));
+    return result(F, out, o, 16);
   }
 
   /** Interpolates to `other`: translation and scale linearly, rotation by slerp. */
@@ -309,7 +309,7 @@ function inverse(self, F, out) {
 }
 
 function matrixOf(self, F, op, out) {
-  return result(F, out, Array.from(single(self, F, op).subarray(0, 16)));
+  return result(F, out, single(self, F, op), 16);
 }
 
 function pair(self, F, op, other, t, out) {
@@ -328,7 +328,7 @@ function transform(self, F, point, a, b, c, d) {
   readT(F, "this", self);
   const o = O();
   if (raw.trs_transform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], p[0], p[1], p[2]) !== 0) throw fail(F);
-  return result(F, out, [o[0], o[1], o[2]]);
+  return result(F, out, o, 3);
 }
 
 function decomposeAs(F, m) {
