@@ -5,7 +5,7 @@
 // throws. Arguments are read and checked before the handle is used. A FinalizationRegistry
 // frees what the garbage collector finds unreachable and unfreed.
 import * as raw from "./nodrift_bg.js";
-import { F32, count, finite, num, numbers, object, typeError } from "./args.js";
+import { F32, count, finite32, num, numbers, object } from "./args.js";
 import { Quat, qw, qx, qy, qz, readQ, readV, vx, vy, vz } from "./quat.js";
 import { Trs } from "./trs.js";
 import { O, RATES, SOURCES, STRATEGIES, describe, fail, wasmMemory } from "./wasm.js";
@@ -158,7 +158,7 @@ export class TransformPool {
     readQ(F, "trs.rotation", trs.rotation);
     const q = [qx, qy, qz, qw];
     const sv = numbers(F, "trs.scale", trs.scale, 3);
-    for (const v of [...tv, ...q, ...sv]) finite(F, "trs", v);
+    for (const v of [...tv, ...q, ...sv]) finite32(F, "trs", v);
     // Views taken after every argument was read: a getter may have grown memory or freed this.
     TransformPool.#view(this, F, 0).set(tv, 3 * i);
     TransformPool.#view(this, F, 1).set(q, 4 * i);
@@ -182,7 +182,7 @@ export class TransformPool {
     const i = TransformPool.#index(this, F, index);
     readQ(F, "rotation", q);
     const v = [qx, qy, qz, qw];
-    for (const x of v) finite(F, "rotation", x);
+    for (const x of v) finite32(F, "rotation", x);
     TransformPool.#view(this, F, 1).set(v, 4 * i);
     return this;
   }
@@ -191,7 +191,7 @@ export class TransformPool {
     const i = TransformPool.#index(self, F, index);
     readV(F, name, a, b, c);
     const v = [vx, vy, vz];
-    for (const x of v) finite(F, name, x);
+    for (const x of v) finite32(F, name, x);
     TransformPool.#view(self, F, k).set(v, 3 * i);
     return self;
   }

@@ -1,6 +1,6 @@
 // `Trs`: translation, rotation and scale kept apart (the seed's `Pose`), a plain JS value.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, finite32, num, numbers, object, result, typeError, writable } from "./args.js";
+import { F32, finite, finite32, numbers, object, result, typeError, writable } from "./args.js";
 import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, vx, vy, vz } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
