@@ -143,10 +143,9 @@ function run(F, k, outArg, names, args, t = 0, ord = 0) {
     const overlaps = s0 < o0 + 4 * outLen && o0 < s0 + 4 * s.length;
     return overlaps && !(s0 === o0 && strides[j] === outStride) ? new F32(s) : s;
   });
-  const target = again;
   if (n === 0) return outArg;
   if (CHECKS_VALUES[k] && n > CHUNK) chunks(F, k, n, srcs, strides, null, 0, t, ord);
-  chunks(F, k, n, srcs, strides, target, outStride, t, ord);
+  chunks(F, k, n, srcs, strides, again, outStride, t, ord);
   return outArg;
 }
 
