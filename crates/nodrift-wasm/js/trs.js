@@ -1,6 +1,6 @@
 // `Trs`: translation, rotation and scale kept apart (the seed's `Pose`), a plain JS value.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, finite32, numbers, object, result, typeError, writable } from "./args.js";
+import { F32, finite, finite32, numbers, object, result, typeError, writable, writeInto } from "./args.js";
 import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, vx, vy, vz } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
@@ -78,10 +78,7 @@ function build(self, F, translation, rotation, scale) {
   if (rotation === undefined) {
     q = new Quat();
   } else {
-    readQ(F, "rotation", rotation);
-    const r = [qx, qy, qz, qw];
-    for (let i = 0; i < 4; i++) finite32(F, `rotation.${"xyzw"[i]}`, r[i]);
-    q = new Quat(r[0], r[1], r[2], r[3]);
+    q = rotationOf(F, rotation);
   }
   const s = finite3(F, "scale", numbers(F, "scale", scale, 3));
   store(F, self, "translation", new F32(t));
@@ -97,6 +94,14 @@ function store(F, self, key, value) {
   } catch (e) {
     throw new TypeError(`${F}: could not write \`this.${key}\`: ${e?.message ?? e}`);
   }
+}
+
+/** A new Quat of the rotation argument, each component finite as an f32. */
+function rotationOf(F, rotation) {
+  readQ(F, "rotation", rotation);
+  const r = [qx, qy, qz, qw];
+  for (let i = 0; i < 4; i++) finite32(F, `rotation.${"xyzw"[i]}`, r[i]);
+  return new Quat(r[0], r[1], r[2], r[3]);
 }
 
 function notTrs(F, self) {
@@ -142,16 +147,7 @@ export class Trs {
     const F = "Trs.setTranslation";
     if (this == null) notTrs(F, this);
     readV(F, "translation", a, b, c);
-    const v = finite3(F, "translation", [vx, vy, vz]);
-    const t = this.translation;
-    writable(F, "this.translation", t, 3);
-    try {
-      t[0] = v[0];
-      t[1] = v[1];
-      t[2] = v[2];
-    } catch (e) {
-      throw new TypeError(`${F}: could not write \`this.translation\`: ${e?.message ?? e}`);
-    }
+    writeInto(F, "this.translation", this.translation, finite3(F, "translation", [vx, vy, vz]));
     return this;
   }
 
@@ -159,11 +155,7 @@ export class Trs {
   setRotation(q) {
     const F = "Trs.setRotation";
     if (this === null || typeof this !== "object") notTrs(F, this);
-    readQ(F, "rotation", q);
-    if (!(Number.isFinite(Math.fround(qx)) && Number.isFinite(Math.fround(qy)) && Number.isFinite(Math.fround(qz)) && Number.isFinite(Math.fround(qw)))) {
-      for (const [k, v] of [["x", qx], ["y", qy], ["z", qz], ["w", qw]]) finite32(F, `rotation.${k}`, v);
-    }
-    store(F, this, "rotation", new Quat(qx, qy, qz, qw));
+    store(F, this, "rotation", rotationOf(F, q));
     return this;
   }
 
@@ -172,16 +164,7 @@ export class Trs {
     const F = "Trs.setScale";
     if (this == null) notTrs(F, this);
     readV(F, "scale", a, b, c);
-    const v = finite3(F, "scale", [vx, vy, vz]);
-    const s = this.scale;
-    writable(F, "this.scale", s, 3);
-    try {
-      s[0] = v[0];
-      s[1] = v[1];
-      s[2] = v[2];
-    } catch (e) {
-      throw new TypeError(`${F}: could not write \`this.scale\`: ${e?.message ?? e}`);
-    }
+    writeInto(F, "this.scale", this.scale, finite3(F, "scale", [vx, vy, vz]));
     return this;
   }
 
