@@ -281,7 +281,8 @@ test("batch functions agree with the value classes", () => {
   assert.ok(maxDiff(pts.slice(3, 6), qs[1].rotateVec3(4, 5, 6)) < 1e-5);
   const angles = new Float32Array([0.1, 0.2, 0.3, -1, 0.5, 2, 3, 0.2, 0.1]); // canonical ranges (middle in [0, pi])
   eulerToQuats(out, angles, "ZXZ");
-  assertSameRotation(out.slice(4, 8), Quat.fromEuler(-1, 0.5, 2, "ZXZ").toArray(), 0, "eulerToQuats");
+  // f32 sine and cosine in lanes: within 2.5e-7 per component of the f64 per-element conversion.
+  assertSameRotation(out.slice(4, 8), Quat.fromEuler(-1, 0.5, 2, "ZXZ").toArray(), 2.5e-7, "eulerToQuats");
   const back = new Float32Array(9);
   quatsToEuler(back, out, "ZXZ");
   assert.ok(maxDiff(back, angles) < 1e-6);

@@ -241,7 +241,9 @@ export function rotateVec3s(out, rotations, vectors) {
 }
 
 /**
- * Converts `n` triples of positional Euler angles in `order` into quaternions.
+ * Converts `n` triples of positional Euler angles in `order` into quaternions. Computed in f32
+ * SIMD lanes: within 2.5e-7 per component of `Quat.fromEuler` (which works in f64), about
+ * 5e-7 rad.
  *
  * Values are not checked: NaN in gives NaN out, and values whose results overflow f32 give
  * infinities or NaN (see the top of this file).

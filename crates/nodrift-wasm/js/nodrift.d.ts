@@ -359,7 +359,10 @@ export function slerpQuatsEach<T extends BatchOutput>(out: T, a: BatchInput, b: 
 export function transformPoints<T extends BatchOutput>(out: T, matrix: BatchInput, points: BatchInput): T;
 /** `out[i] = q[i] v[i] q[i]^-1`. */
 export function rotateVec3s<T extends BatchOutput>(out: T, rotations: BatchInput, vectors: BatchInput): T;
-/** Positional Euler angle triples of `order` (default `"XYZ"`) to quaternions. */
+/**
+ * Positional Euler angle triples of `order` (default `"XYZ"`) to quaternions, in f32 SIMD lanes:
+ * within 2.5e-7 per component of `Quat.fromEuler` (about 5e-7 rad).
+ */
 export function eulerToQuats<T extends BatchOutput>(out: T, angles: BatchInput, order?: EulerOrder): T;
 /** Quaternions to positional Euler angle triples of `order`. @throws for a zero quaternion. */
 export function quatsToEuler<T extends BatchOutput>(out: T, quats: BatchInput, order?: EulerOrder): T;

@@ -8,7 +8,7 @@ mod reference;
 
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{EulerRot, Quat, Vec3};
-use nodrift::{interp, quat};
+use nodrift::{batch, interp, quat};
 use reference::{
     Rng, euler_cases, euler_matrix, matrix_angle, quat_angle, quat_matrix, slerp_matrix,
 };
@@ -47,6 +47,24 @@ fn euler_worst(to_euler: impl Fn(EulerOrder, Quat) -> [f32; 3]) -> (f64, f64) {
         }
     }
     (random, near_lock)
+}
+
+/// Worst orientation error (rad) of an Euler -> quaternion conversion of whole batches, over
+/// all 24 orders, random angles and angles near gimbal lock: the angle between each
+/// quaternion and the reference matrix of its angles.
+fn from_euler_worst(convert: impl Fn(EulerOrder, &[f32]) -> Vec<Quat>) -> f64 {
+    let mut rng = Rng::new(12);
+    let mut worst = 0.0f64;
+    for order in EulerOrder::ALL {
+        let cases = euler_cases(order, &mut rng, 2000);
+        let angles: Vec<f32> = cases.iter().flatten().map(|v| *v as f32).collect();
+        for (q, a) in convert(order, &angles).into_iter().zip(angles.chunks(3)) {
+            let want = euler_matrix(order, [a[0], a[1], a[2]].map(f64::from));
+            let err = matrix_angle(&quat_matrix(q), &want);
+            worst = worst.max(if err.is_nan() { f64::INFINITY } else { err });
+        }
+    }
+    worst
 }
 
 /// Worst relative error of an angle-between function for angles from 1e-6 rad to pi.
@@ -134,6 +152,20 @@ fn main() {
         let (a, b, c) = q.to_euler(glam_order(o).unwrap_or(EulerRot::XYZ));
         [a, b, c]
     });
+    let nd_from_euler = from_euler_worst(|order, angles| {
+        let mut out = vec![0.0; angles.len() / 3 * 4];
+        match batch::from_euler(order, angles, &mut out) {
+            Ok(()) => out.chunks(4).map(Quat::from_slice).collect(),
+            Err(_) => vec![Quat::NAN; angles.len() / 3],
+        }
+    });
+    let glam_from_euler = from_euler_worst(|order, angles| {
+        let rot = glam_order(order).unwrap_or(EulerRot::XYZ);
+        angles
+            .chunks(3)
+            .map(|a| Quat::from_euler(rot, a[0], a[1], a[2]))
+            .collect()
+    });
     let nd_angle = angle_worst(|a, b| quat::angle_between(a, b).unwrap_or(f32::NAN), 1e-6);
     let glam_angle = angle_worst(|a, b| a.angle_between(b), 1e-6);
     let nd_mat = matrix_worst(|m| quat::from_mat3(m).unwrap_or(Quat::NAN));
@@ -168,6 +200,13 @@ fn main() {
         nd_euler.1,
         glam_euler.1,
         "three.js 3.1e-4 (f64), Babylon 7.5e-4 (f64)",
+    );
+    row(
+        "Euler -> quat, batch (f32 SIMD), 24 orders (rad)",
+        "1e-6",
+        nd_from_euler,
+        glam_from_euler,
+        "-",
     );
     row(
         "angle between, 1e-6 rad .. pi (relative)",

@@ -41,7 +41,7 @@ pub enum Axis {
 
 impl Axis {
     #[inline]
-    const fn index(self) -> usize {
+    pub(crate) const fn index(self) -> usize {
         match self {
             Self::X => 0,
             Self::Y => 1,

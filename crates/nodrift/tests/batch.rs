@@ -392,19 +392,67 @@ fn euler_kernels_match_per_element_for_all_orders() {
         batch::to_euler(order, &quats, &mut back).unwrap();
         for i in 0..n {
             let a = &angles[3 * i..3 * i + 3];
+            // The batch conversion computes in f32 lanes: within 2.5e-7 per component of the
+            // per-element one (f64, rounded once); see `from_euler_batch_accuracy`.
             let q = euler::from_euler(order, a[0], a[1], a[2]);
-            assert_eq!(
-                &quats[4 * i..4 * i + 4],
-                &q.to_array(),
-                "{order} element {i}"
-            );
+            let got = &quats[4 * i..4 * i + 4];
+            for (g, w) in got.iter().zip(q.to_array()) {
+                assert!(
+                    (g - w).abs() <= 2.5e-7,
+                    "{order} element {i}: {got:?} vs {q}"
+                );
+            }
             assert_eq!(
                 &back[3 * i..3 * i + 3],
-                &euler::to_euler(order, q).unwrap(),
+                &euler::to_euler(order, Quat::from_slice(got)).unwrap(),
                 "{order} element {i}"
             );
         }
     }
+}
+
+/// The batch Euler conversion's documented accuracy, over all orders and the whole range of
+/// angles its reduction takes (`|angle| <= 16384`), against the f64 conversion; beyond that
+/// and for non-finite angles it is the per-element conversion exactly.
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn from_euler_batch_accuracy() {
+    let mut rng = Rng(29);
+    let mut worst = 0.0f32;
+    for order in EulerOrder::ALL {
+        for scale in [1.0, 4.0, 100.0, 16384.0] {
+            let n = 203;
+            let mut angles: Vec<f32> = (0..3 * n).map(|_| rng.f() * scale).collect();
+            // Exact multiples of pi/2 and their neighbours: the quadrant boundaries.
+            for (i, k) in (-8..8).enumerate() {
+                angles[i] = k as f32 * core::f32::consts::FRAC_PI_2;
+                angles[3 * n - 1 - i] = f32::from_bits(angles[i].to_bits() + 1);
+            }
+            let mut quats = vec![0.0; 4 * n];
+            batch::from_euler(order, &angles, &mut quats).unwrap();
+            for i in 0..n {
+                let a = &angles[3 * i..3 * i + 3];
+                let want = euler::from_euler(order, a[0], a[1], a[2]).to_array();
+                for (g, w) in quats[4 * i..4 * i + 4].iter().zip(want) {
+                    worst = worst.max((g - w).abs());
+                }
+            }
+        }
+        let odd = [1e5, -3e7, f32::NAN, f32::INFINITY, 0.5, 16385.0];
+        let mut quats = vec![0.0; 8];
+        batch::from_euler(order, &odd, &mut quats).unwrap();
+        for (i, a) in odd.chunks(3).enumerate() {
+            let want = euler::from_euler(order, a[0], a[1], a[2]).to_array();
+            let got = &quats[4 * i..4 * i + 4];
+            assert!(
+                got.iter()
+                    .zip(want)
+                    .all(|(g, w)| g.to_bits() == w.to_bits()),
+                "{order}: {a:?} gives {got:?}, per element {want:?}"
+            );
+        }
+    }
+    assert!(worst <= 2.5e-7, "worst component error {worst:e}");
 }
 
 #[cfg_attr(not(target_family = "wasm"), test)]

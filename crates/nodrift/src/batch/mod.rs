@@ -23,11 +23,13 @@
 //!
 //! # Speed
 //!
-//! The hot kernels (products, compose, slerp) are written out as plain `f32`
-//! arithmetic on arrays, in the operation order of glam's scalar backend, rather than through
-//! glam's types: the npm package is built for size (`opt-level = "z"`), where the optimizer
-//! does not inline glam's operators, and a call per operation would cost more than the math.
-//! Written out, they compile to straight-line code at any optimization level.
+//! The kernels work on four elements at a time in structure-of-arrays form (private modules
+//! `lanes`, `soa`, `slerp`, `euler`): one `v128` per component with wasm's SIMD128, which the
+//! npm package is built with, plain per-lane arithmetic elsewhere, and the same bits either
+//! way (only exactly rounded IEEE operations). The last one to three elements are padded to a
+//! whole group, so they go through the same code. While one group is computed, the memory of
+//! a group further on is read, so that it is in cache when the kernel gets there (wasm has no
+//! prefetch instruction).
 //!
 //! # Errors
 //!
@@ -39,11 +41,21 @@
 //! much as the math): NaN in, NaN out, and rotations are assumed to be unit quaternions as
 //! everywhere in nodrift.
 
-use glam::{Mat4, Quat, Vec3};
+mod euler;
+mod lanes;
+mod slerp;
+mod soa;
 
-use crate::euler::{self, EulerOrder};
+pub(crate) use slerp::slerp_one;
+
+use glam::Quat;
+
+use lanes::F32x4;
+use soa::Quat4;
+
+use crate::euler::EulerOrder;
+use crate::quat;
 use crate::{Error, Result};
-use crate::{interp, quat};
 
 /// The batch kernels, for checking argument lengths before any data moves.
 ///
@@ -297,74 +309,53 @@ fn quat(c: &[f32; 4]) -> Quat {
     Quat::from_xyzw(c[0], c[1], c[2], c[3])
 }
 
-/// `T * R * S` as a column-major array, as glam's `Mat4::from_scale_rotation_translation`.
-#[inline(always)]
-fn compose(t: &[f32; 3], r: &[f32; 4], s: &[f32; 3]) -> [f32; 16] {
-    let [x, y, z, w] = *r;
-    let (x2, y2, z2) = (x + x, y + y, z + z);
-    let (xx, xy, xz) = (x * x2, x * y2, x * z2);
-    let (yy, yz, zz) = (y * y2, y * z2, z * z2);
-    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-    let [sx, sy, sz] = *s;
-    [
-        (1.0 - (yy + zz)) * sx,
-        (xy + wz) * sx,
-        (xz - wy) * sx,
-        0.0,
-        (xy - wz) * sy,
-        (1.0 - (xx + zz)) * sy,
-        (yz + wx) * sy,
-        0.0,
-        (xz + wy) * sz,
-        (yz - wx) * sz,
-        (1.0 - (xx + yy)) * sz,
-        0.0,
-        t[0],
-        t[1],
-        t[2],
-        1.0,
-    ]
+/// The last `rest.len() < N` floats of a slice, followed by `fill`: the batch's tail as one
+/// more whole group of four elements, so it runs through the same code as the rest.
+#[inline]
+fn padded<const N: usize>(rest: &[f32], fill: [f32; N]) -> [f32; N] {
+    let mut a = fill;
+    a[..rest.len()].copy_from_slice(rest);
+    a
 }
 
-/// The Hamilton product `a * b` of `[x, y, z, w]` arrays.
+/// How far ahead [`ahead`] reads, in groups of four elements.
+const AHEAD: usize = 16;
+
+/// Reads one float of each 64-byte line of the group `AHEAD` groups after `g`, if there is
+/// one, so it is in cache when the kernel gets there. Wasm has no prefetch instruction, and
+/// the kernels' own loads, behind long chains of arithmetic, would otherwise wait for memory
+/// one by one; these are independent of everything, so the processor fetches many at once.
+/// The caller ORs the results together and passes them to `black_box`, to keep the loads.
 #[inline(always)]
-fn qmul(a: &[f32; 4], b: &[f32; 4]) -> [f32; 4] {
-    let [x0, y0, z0, w0] = *a;
-    let [x1, y1, z1, w1] = *b;
-    [
-        w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1,
-        w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1,
-        w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1,
-        w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1,
-    ]
+pub(crate) fn ahead<const N: usize>(x: &[[f32; N]], g: usize) -> u32 {
+    x.get(g + AHEAD).map_or(0, |x| {
+        x.iter().step_by(16).fold(0, |acc, v| acc | v.to_bits())
+    })
 }
 
-/// `q / |q|` in f32, or `q` itself when `|q|²` is zero or not finite: `1 / sqrt(0)` is
-/// infinite and `0 * inf` NaN, so a zero product stays zero rather than turning into NaN.
+/// Identity quaternions, to pad a tail of quaternions.
+const IDENTITY4: [f32; 16] = [
+    0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0,
+];
+
+/// `out[i] = f(a[i], b[i])` for quaternions, four at a time.
 #[inline(always)]
-fn renormalize(q: [f32; 4]) -> [f32; 4] {
-    let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-    if n2 > 0.0 && n2.is_finite() {
-        let inv = 1.0 / n2.sqrt();
-        [q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv]
-    } else {
-        q
+fn quat_pairs(a: &[f32], b: &[f32], out: &mut [f32], f: impl Fn(Quat4, Quat4) -> Quat4) {
+    let (a4, a1) = a.as_chunks::<16>();
+    let (b4, b1) = b.as_chunks::<16>();
+    let (o4, o1) = out.as_chunks_mut::<16>();
+    let mut lines = 0;
+    for g in 0..o4.len() {
+        lines |= ahead(a4, g) | ahead(b4, g) | ahead(o4, g);
+        lanes::store4(f(lanes::load4(&a4[g]), lanes::load4(&b4[g])), &mut o4[g]);
     }
-}
-
-/// `q v q^-1` for a unit `q`: `v (w² - |b|²) + 2 (v · b) b + 2 w (b × v)`.
-#[inline(always)]
-fn qrotate(q: &[f32; 4], v: &[f32; 3]) -> [f32; 3] {
-    let [bx, by, bz, w] = *q;
-    let [vx, vy, vz] = *v;
-    let k = w * w - (bx * bx + by * by + bz * bz);
-    let d = 2.0 * (vx * bx + vy * by + vz * bz);
-    let w2 = w * 2.0;
-    [
-        vx * k + bx * d + (by * vz - bz * vy) * w2,
-        vy * k + by * d + (bz * vx - bx * vz) * w2,
-        vz * k + bz * d + (bx * vy - by * vx) * w2,
-    ]
+    core::hint::black_box(lines);
+    if !o1.is_empty() {
+        let (a, b) = (padded(a1, IDENTITY4), padded(b1, IDENTITY4));
+        let mut o = [0.0; 16];
+        lanes::store4(f(lanes::load4(&a), lanes::load4(&b)), &mut o);
+        o1.copy_from_slice(&o[..o1.len()]);
+    }
 }
 
 /// `a * b` of column-major 4x4 arrays.
@@ -382,7 +373,7 @@ fn mat4_mul(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
 
 /// Composes `n` transforms from translation, rotation and scale into column-major 4x4
 /// matrices: `out[i] = T(translations[i]) * R(rotations[i]) * S(scales[i])`, the same matrix
-/// as [`Mat4::from_scale_rotation_translation`] and `Trs::to_mat4` compute it (the same
+/// as [`glam::Mat4::from_scale_rotation_translation`] and `Trs::to_mat4` compute it (the same
 /// formula; equal to the last bit with glam's scalar backend, within an ulp of its SIMD ones).
 ///
 /// `n` is `rotations.len() / 4`; `translations` and `scales` must hold `3 n` floats and `out`
@@ -399,12 +390,30 @@ pub fn compose_trs(
     out: &mut [f32],
 ) -> Result<()> {
     Kernel::ComposeTrs.count(&[translations.len(), rotations.len(), scales.len(), out.len()])?;
-    let (t, _) = translations.as_chunks::<3>();
-    let (r, _) = rotations.as_chunks::<4>();
-    let (s, _) = scales.as_chunks::<3>();
-    let (m, _) = out.as_chunks_mut::<16>();
-    for (((m, t), r), s) in m.iter_mut().zip(t).zip(r).zip(s) {
-        *m = compose(t, r, s);
+    let (t4, t1) = translations.as_chunks::<12>();
+    let (r4, r1) = rotations.as_chunks::<16>();
+    let (s4, s1) = scales.as_chunks::<12>();
+    let (m4, m1) = out.as_chunks_mut::<64>();
+    let mut lines = 0;
+    for g in 0..m4.len() {
+        lines |= ahead(t4, g) | ahead(r4, g) | ahead(s4, g) | ahead(m4, g);
+        soa::compose(
+            lanes::load3(&t4[g]),
+            lanes::load4(&r4[g]),
+            lanes::load3(&s4[g]),
+            &mut m4[g],
+        );
+    }
+    core::hint::black_box(lines);
+    if !m1.is_empty() {
+        let (t, r, s) = (
+            padded(t1, [0.0; 12]),
+            padded(r1, IDENTITY4),
+            padded(s1, [1.0; 12]),
+        );
+        let mut m = [0.0; 64];
+        soa::compose(lanes::load3(&t), lanes::load4(&r), lanes::load3(&s), &mut m);
+        m1.copy_from_slice(&m[..m1.len()]);
     }
     Ok(())
 }
@@ -426,12 +435,7 @@ pub fn compose_trs(
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn mul_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::MulQuats.count(&[a.len(), b.len(), out.len()])?;
-    let (a, _) = a.as_chunks::<4>();
-    let (b, _) = b.as_chunks::<4>();
-    let (o, _) = out.as_chunks_mut::<4>();
-    for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-        *o = renormalize(qmul(a, b));
-    }
+    quat_pairs(a, b, out, |a, b| soa::renormalize(soa::hamilton(a, b)));
     Ok(())
 }
 
@@ -446,12 +450,7 @@ pub fn mul_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn hamilton_quats(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::HamiltonQuats.count(&[a.len(), b.len(), out.len()])?;
-    let (a, _) = a.as_chunks::<4>();
-    let (b, _) = b.as_chunks::<4>();
-    let (o, _) = out.as_chunks_mut::<4>();
-    for ((o, a), b) in o.iter_mut().zip(a).zip(b) {
-        *o = qmul(a, b);
-    }
+    quat_pairs(a, b, out, soa::hamilton);
     Ok(())
 }
 
@@ -476,66 +475,30 @@ pub fn mul_mat4s(a: &[f32], b: &[f32], out: &mut [f32]) -> Result<()> {
 }
 
 /// Spherical linear interpolation of `n` pairs at one parameter `t`:
-/// `out[i] = slerp(a[i], b[i], t)` along the shorter arc, within 1e-6 rad of
-/// [`interp::slerp`] (measured worst: about 3e-7), also for nearly identical and nearly
-/// opposite pairs. Inputs need not be unit; the results are.
+/// `out[i] = slerp(a[i], b[i], t)` along the shorter arc, within 1e-6 rad of the f64
+/// [`crate::interp::slerp_exact`], also for nearly identical and nearly opposite pairs.
+/// Inputs need not be unit; the results are.
 ///
 /// For speed it does not use `sin` and `acos`: for `t` in `[0, 1]` the slerp weights
 /// `sin((1 - t) θ) / sin θ` and `sin(t θ) / sin θ` are evaluated in `f32` as polynomials in
 /// `cos θ - 1` (Eberly, "A Fast and Accurate Algorithm for Computing SLERP", 2011), which is
 /// accurate over the whole half-sphere after the shorter-arc sign flip and vectorizes.
-/// For `t` outside `[0, 1]` and for inputs that are zero or not finite it falls back to
-/// [`interp::slerp`] per element (which also reports the error).
+/// For `t` outside `[0, 1]` and for inputs that are zero, tiny, huge or not finite it falls
+/// back to [`crate::interp::slerp_exact`] per element (which also reports the error).
 ///
 /// `n` is `a.len() / 4`; `b` and `out` must hold `4 n` floats.
 ///
 /// # Errors
 ///
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit; the
-/// error of [`interp::slerp`] for the first pair it rejects (non-finite `t` or element, zero
+/// error of [`crate::interp::slerp_exact`] for the first pair it rejects (non-finite `t` or element, zero
 /// quaternion), with `out` holding the results before it.
 pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> {
     Kernel::SlerpQuats.count(&[a.len(), b.len(), out.len()])?;
     if !t.is_finite() {
         return Err(Error::NonFinite { arg: "t" });
     }
-    let w = Weights::new(t);
-    // Four pairs at a time: four independent chains of the series, which the processor
-    // overlaps.
-    let (a4, a1) = a.as_chunks::<16>();
-    let (b4, b1) = b.as_chunks::<16>();
-    let (o4, o1) = out.as_chunks_mut::<16>();
-    for ((o, a), b) in o4.iter_mut().zip(a4).zip(b4) {
-        let (a, _) = a.as_chunks::<4>();
-        let (b, _) = b.as_chunks::<4>();
-        let pairs = [
-            prepare(&a[0], &b[0]),
-            prepare(&a[1], &b[1]),
-            prepare(&a[2], &b[2]),
-            prepare(&a[3], &b[3]),
-        ];
-        let xm1 = |k: usize| pairs[k].map_or(0.0, |p| p.2);
-        let (wa, wb) = w.eval4([xm1(0), xm1(1), xm1(2), xm1(3)]);
-        let (o, _) = o.as_chunks_mut::<4>();
-        for k in 0..4 {
-            o[k] = match finish(pairs[k], wa[k], wb[k]) {
-                Some(q) => q,
-                None => interp::slerp_exact(quat(&a[k]), quat(&b[k]), t)?.to_array(),
-            };
-        }
-    }
-    let (a1, _) = a1.as_chunks::<4>();
-    let (b1, _) = b1.as_chunks::<4>();
-    let (o1, _) = o1.as_chunks_mut::<4>();
-    for ((o, a), b) in o1.iter_mut().zip(a1).zip(b1) {
-        let p = prepare(a, b);
-        let (wa, wb) = w.eval(p.map_or(0.0, |p| p.2));
-        *o = match finish(p, wa, wb) {
-            Some(q) => q,
-            None => interp::slerp_exact(quat(a), quat(b), t)?.to_array(),
-        };
-    }
-    Ok(())
+    slerp::run(a, b, slerp::Param::All(t), out)
 }
 
 /// Like [`slerp_quats`] with one parameter per pair: `out[i] = slerp(a[i], b[i], t[i])`.
@@ -547,200 +510,13 @@ pub fn slerp_quats(a: &[f32], b: &[f32], t: f32, out: &mut [f32]) -> Result<()> 
 /// As [`slerp_quats`].
 pub fn slerp_quats_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::SlerpQuatsEach.count(&[a.len(), b.len(), t.len(), out.len()])?;
-    let (a, _) = a.as_chunks::<4>();
-    let (b, _) = b.as_chunks::<4>();
-    let (o, _) = out.as_chunks_mut::<4>();
-    for (((o, a), b), t) in o.iter_mut().zip(a).zip(b).zip(t) {
-        if !t.is_finite() {
-            return Err(Error::NonFinite { arg: "t" });
-        }
-        let p = prepare(a, b);
-        let (wa, wb) = Weights::new(*t).eval(p.map_or(0.0, |p| p.2));
-        *o = match finish(p, wa, wb) {
-            Some(q) => q,
-            None => interp::slerp_exact(quat(a), quat(b), *t)?.to_array(),
-        };
-    }
-    Ok(())
-}
-
-/// Terms of Eberly's series: 16 in f32 keep its truncation error at 3e-8 for all `cos θ` in
-/// `[0, 1]` and `s` in `[0, 1]` (8 terms, as in the paper's listing, leave 2e-5).
-const EBERLY_N: usize = 16;
-/// The last term is scaled by `1 + mu` to stand in for the tail; this `1 + mu` minimizes the
-/// maximum error for 16 terms (found numerically).
-const EBERLY_ONE_PLUS_MU: f32 = 1.916_672_1;
-
-/// `[u, v]` with `u[i] = 1 / (k (2k + 1))` and `v[i] = k / (2k + 1)` for `k = i + 1`, the last
-/// pair times `1 + mu`.
-const EBERLY: [[f32; EBERLY_N]; 2] = {
-    let mut c = [[0.0; EBERLY_N]; 2];
-    let mut i = 0;
-    while i < EBERLY_N {
-        let k = (i + 1) as f32;
-        let scale = if i + 1 == EBERLY_N {
-            EBERLY_ONE_PLUS_MU
-        } else {
-            1.0
-        };
-        c[0][i] = scale / (k * (2.0 * k + 1.0));
-        c[1][i] = scale * k / (2.0 * k + 1.0);
-        i += 1;
-    }
-    c
-};
-
-/// The two slerp weights `sin((1 - t) θ) / sin θ` and `sin(t θ) / sin θ` as functions of
-/// `x - 1 = cos θ - 1`, by Eberly's series `s (1 + c0 (x - 1) (1 + c1 (x - 1) (1 + ...)))` with
-/// `c_i = u_i s² - v_i`, for `s = 1 - t` and `s = t`. `None` for `t` outside `[0, 1]`, where
-/// the series does not hold.
-struct Weights(Option<([f32; EBERLY_N], [f32; EBERLY_N], f32)>);
-
-impl Weights {
-    #[inline]
-    fn new(t: f32) -> Self {
-        if !(0.0..=1.0).contains(&t) {
-            return Self(None);
-        }
-        let d = 1.0 - t;
-        let (t2, d2) = (t * t, d * d);
-        let ct = core::array::from_fn(|i| EBERLY[0][i] * t2 - EBERLY[1][i]);
-        let cd = core::array::from_fn(|i| EBERLY[0][i] * d2 - EBERLY[1][i]);
-        Self(Some((cd, ct, t)))
-    }
-
-    /// `(weight of a, weight of b)`, NaN when `t` is out of range (the caller falls back).
-    #[inline]
-    fn eval(&self, xm1: f32) -> (f32, f32) {
-        let Some((cd, ct, t)) = &self.0 else {
-            return (f32::NAN, f32::NAN);
-        };
-        let (mut ad, mut at) = (1.0, 1.0);
-        for i in (0..EBERLY_N).rev() {
-            ad = 1.0 + cd[i] * xm1 * ad;
-            at = 1.0 + ct[i] * xm1 * at;
-        }
-        ((1.0 - t) * ad, t * at)
-    }
-
-    /// [`Weights::eval`] for four `x - 1` at once (four independent chains, which the
-    /// processor overlaps).
-    #[inline]
-    fn eval4(&self, xm1: [f32; 4]) -> ([f32; 4], [f32; 4]) {
-        let Some((cd, ct, t)) = &self.0 else {
-            return ([f32::NAN; 4], [f32::NAN; 4]);
-        };
-        let (ad, at) = series4(cd, ct, xm1);
-        let d = 1.0 - t;
-        (
-            [ad[0] * d, ad[1] * d, ad[2] * d, ad[3] * d],
-            [at[0] * t, at[1] * t, at[2] * t, at[3] * t],
-        )
-    }
-}
-
-/// Both chains of the series for four `x - 1`: with SIMD128 in one `v128` each (the
-/// intrinsics compile to single instructions at any optimization level), else in scalars.
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-#[inline(always)]
-fn series4(cd: &[f32; EBERLY_N], ct: &[f32; EBERLY_N], xm1: [f32; 4]) -> ([f32; 4], [f32; 4]) {
-    use core::arch::wasm32::{
-        f32x4, f32x4_add, f32x4_extract_lane as lane, f32x4_mul, f32x4_splat,
-    };
-    let x = f32x4(xm1[0], xm1[1], xm1[2], xm1[3]);
-    let one = f32x4_splat(1.0);
-    let (mut ad, mut at) = (one, one);
-    for i in (0..EBERLY_N).rev() {
-        ad = f32x4_add(one, f32x4_mul(f32x4_mul(x, f32x4_splat(cd[i])), ad));
-        at = f32x4_add(one, f32x4_mul(f32x4_mul(x, f32x4_splat(ct[i])), at));
-    }
-    (
-        [lane::<0>(ad), lane::<1>(ad), lane::<2>(ad), lane::<3>(ad)],
-        [lane::<0>(at), lane::<1>(at), lane::<2>(at), lane::<3>(at)],
-    )
-}
-
-/// Both chains of the series for four `x - 1`, in scalars.
-#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-#[inline(always)]
-fn series4(cd: &[f32; EBERLY_N], ct: &[f32; EBERLY_N], xm1: [f32; 4]) -> ([f32; 4], [f32; 4]) {
-    let (mut ad, mut at) = ([1.0f32; 4], [1.0f32; 4]);
-    for i in (0..EBERLY_N).rev() {
-        for k in 0..4 {
-            ad[k] = 1.0 + cd[i] * xm1[k] * ad[k];
-            at[k] = 1.0 + ct[i] * xm1[k] * at[k];
-        }
-    }
-    (ad, at)
-}
-
-/// A pair ready for the series: `a / |a|`, `±b / |b|` in `a`'s hemisphere, and `cos θ - 1`.
-type Prepared = ([f32; 4], [f32; 4], f32);
-
-/// Normalizes a pair for the series and puts `b` in `a`'s hemisphere, or `None` for a zero,
-/// tiny, huge or non-finite input (left to the f64 slerp).
-fn prepare(a: &[f32; 4], b: &[f32; 4]) -> Option<Prepared> {
-    let [ax, ay, az, aw] = *a;
-    let [bx, by, bz, bw] = *b;
-    let la = (ax * ax + ay * ay + az * az + aw * aw).sqrt();
-    let lb = (bx * bx + by * by + bz * bz + bw * bw).sqrt();
-    // Written so that NaN fails.
-    if !(la > 1e-18 && lb > 1e-18 && la < 1e18 && lb < 1e18) {
-        return None;
-    }
-    // The hemisphere is chosen by the sign of the dot product in f64 of the inputs as given,
-    // as `interp::slerp` does, so both go the same way round for rotations 180 degrees apart.
-    let d = f64::from(ax) * f64::from(bx)
-        + f64::from(ay) * f64::from(by)
-        + f64::from(az) * f64::from(bz)
-        + f64::from(aw) * f64::from(bw);
-    let ia = 1.0 / la;
-    let ib = if d < 0.0 { -1.0 / lb } else { 1.0 / lb };
-    let a = [ax * ia, ay * ia, az * ia, aw * ia];
-    let b = [bx * ib, by * ib, bz * ib, bw * ib];
-    let x = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    Some((a, b, x.clamp(0.0, 1.0) - 1.0))
-}
-
-/// One slerp by the polynomial weights, or `None` when this path cannot take it (`t` outside
-/// `[0, 1]`, zero, huge or non-finite inputs): the caller then uses [`interp::slerp_exact`].
-#[inline]
-pub(crate) fn slerp_one(a: Quat, b: Quat, t: f32) -> Option<Quat> {
-    let (a, b, xm1) = prepare(&a.to_array(), &b.to_array())?;
-    let (wa, wb) = Weights::new(t).eval(xm1);
-    // Normalized in f64, not f32 as in the kernels: a single value is held to |q| - 1 within
-    // 1e-7 (the value API's promise); f32 normalization leaves up to about 1.2e-7.
-    let q = glam::DVec4::from_array(core::array::from_fn(|i| f64::from(a[i] * wa + b[i] * wb)));
-    let len = q.length();
-    if len.is_finite() && len > 0.5 {
-        Some(Quat::from_vec4((q / len).as_vec4()))
-    } else {
-        None
-    }
-}
-
-/// `normalize(wa a + wb b)`, or `None` if anything went wrong (then the f64 slerp decides).
-fn finish(pair: Option<Prepared>, wa: f32, wb: f32) -> Option<[f32; 4]> {
-    let (a, b, _) = pair?;
-    let q = [
-        a[0] * wa + b[0] * wb,
-        a[1] * wa + b[1] * wb,
-        a[2] * wa + b[2] * wb,
-        a[3] * wa + b[3] * wb,
-    ];
-    let len = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    if len.is_finite() && len > 0.5 {
-        let inv = 1.0 / len;
-        Some([q[0] * inv, q[1] * inv, q[2] * inv, q[3] * inv])
-    } else {
-        None
-    }
+    slerp::run(a, b, slerp::Param::Each(t), out)
 }
 
 /// Transforms `n` points by one column-major 4x4 matrix: `out[i] = M points[i]` with
 /// `w = 1`. When the bottom row of `M` is `0 0 0 1` (an affine transform) this is exactly
-/// [`Mat4::transform_point3`]; otherwise the result is divided by `w`, as
-/// [`Mat4::project_point3`], `vec3.transformMat4` in gl-matrix and `Vector3.applyMatrix4`
+/// [`glam::Mat4::transform_point3`]; otherwise the result is divided by `w`, as
+/// [`glam::Mat4::project_point3`], `vec3.transformMat4` in gl-matrix and `Vector3.applyMatrix4`
 /// in three.js do.
 ///
 /// `matrix` must hold 16 floats; `n` is `points.len() / 3` and `out` must hold `3 n`.
@@ -752,19 +528,35 @@ fn finish(pair: Option<Prepared>, wa: f32, wb: f32) -> Option<[f32; 4]> {
 pub fn transform_points(matrix: &[f32], points: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::TransformPoints.count(&[matrix.len(), points.len(), out.len()])?;
     // `count` checked that `matrix` is exactly 16 floats, so this does not panic.
-    let m = Mat4::from_cols_slice(matrix);
-    let affine = m.row(3) == glam::Vec4::W;
-    let (p, _) = points.as_chunks::<3>();
-    let (o, _) = out.as_chunks_mut::<3>();
-    // glam's SIMD point transforms are fast here, unlike its other operators (measured).
-    if affine {
-        for (o, p) in o.iter_mut().zip(p) {
-            *o = m.transform_point3(Vec3::from_array(*p)).to_array();
+    let m: [F32x4; 16] = core::array::from_fn(|i| F32x4::splat(matrix[i]));
+    let project = [matrix[3], matrix[7], matrix[11], matrix[15]] != [0.0, 0.0, 0.0, 1.0];
+    let (p4, p1) = points.as_chunks::<12>();
+    let (o4, o1) = out.as_chunks_mut::<12>();
+    // Two loops, so that the affine one has no division.
+    let mut lines = 0;
+    if project {
+        for g in 0..o4.len() {
+            lines |= ahead(p4, g) | ahead(o4, g);
+            lanes::store3(
+                soa::transform_point(&m, lanes::load3(&p4[g]), true),
+                &mut o4[g],
+            );
         }
     } else {
-        for (o, p) in o.iter_mut().zip(p) {
-            *o = m.project_point3(Vec3::from_array(*p)).to_array();
+        for g in 0..o4.len() {
+            lines |= ahead(p4, g) | ahead(o4, g);
+            lanes::store3(
+                soa::transform_point(&m, lanes::load3(&p4[g]), false),
+                &mut o4[g],
+            );
         }
+    }
+    core::hint::black_box(lines);
+    if !o1.is_empty() {
+        let mut o = [0.0; 12];
+        let p = lanes::load3(&padded(p1, [0.0; 12]));
+        lanes::store3(soa::transform_point(&m, p, project), &mut o);
+        o1.copy_from_slice(&o[..o1.len()]);
     }
     Ok(())
 }
@@ -778,17 +570,34 @@ pub fn transform_points(matrix: &[f32], points: &[f32], out: &mut [f32]) -> Resu
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn rotate_vec3s(rotations: &[f32], vectors: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::RotateVec3s.count(&[rotations.len(), vectors.len(), out.len()])?;
-    let (r, _) = rotations.as_chunks::<4>();
-    let (v, _) = vectors.as_chunks::<3>();
-    let (o, _) = out.as_chunks_mut::<3>();
-    for ((o, r), v) in o.iter_mut().zip(r).zip(v) {
-        *o = qrotate(r, v);
+    let (r4, r1) = rotations.as_chunks::<16>();
+    let (v4, v1) = vectors.as_chunks::<12>();
+    let (o4, o1) = out.as_chunks_mut::<12>();
+    let mut lines = 0;
+    for g in 0..o4.len() {
+        lines |= ahead(r4, g) | ahead(v4, g) | ahead(o4, g);
+        lanes::store3(
+            soa::rotate(lanes::load4(&r4[g]), lanes::load3(&v4[g])),
+            &mut o4[g],
+        );
+    }
+    core::hint::black_box(lines);
+    if !o1.is_empty() {
+        let (r, v) = (padded(r1, IDENTITY4), padded(v1, [0.0; 12]));
+        let mut o = [0.0; 12];
+        lanes::store3(soa::rotate(lanes::load4(&r), lanes::load3(&v)), &mut o);
+        o1.copy_from_slice(&o[..o1.len()]);
     }
     Ok(())
 }
 
 /// Converts `n` triples of Euler angles (radians, positional: the first angle turns about the
-/// first axis of `order`) into quaternions, as [`euler::from_euler`] does one at a time.
+/// first axis of `order`) into quaternions.
+///
+/// Computed in f32, four at a time, with polynomial sines and cosines: within 2.5e-7 per
+/// component (about 5e-7 rad) of [`crate::euler::from_euler`], which works in f64 and rounds once.
+/// Angles beyond `±16384` rad and non-finite ones are converted by [`crate::euler::from_euler`]
+/// itself.
 ///
 /// `n` is `angles.len() / 3`; `out` must hold `4 n` floats.
 ///
@@ -797,30 +606,38 @@ pub fn rotate_vec3s(rotations: &[f32], vectors: &[f32], out: &mut [f32]) -> Resu
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit.
 pub fn from_euler(order: EulerOrder, angles: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::FromEuler.count(&[angles.len(), out.len()])?;
-    let (a, _) = angles.as_chunks::<3>();
-    let (o, _) = out.as_chunks_mut::<4>();
-    for (o, a) in o.iter_mut().zip(a) {
-        *o = euler::from_euler(order, a[0], a[1], a[2]).to_array();
+    let (a4, a1) = angles.as_chunks::<12>();
+    let (o4, o1) = out.as_chunks_mut::<16>();
+    let mut lines = 0;
+    for g in 0..o4.len() {
+        lines |= ahead(a4, g) | ahead(o4, g);
+        euler::four(order, &a4[g], &mut o4[g]);
+    }
+    core::hint::black_box(lines);
+    if !o1.is_empty() {
+        let mut o = [0.0; 16];
+        euler::four(order, &padded(a1, [0.0; 12]), &mut o);
+        o1.copy_from_slice(&o[..o1.len()]);
     }
     Ok(())
 }
 
 /// Converts `n` quaternions into Euler angles of `order` (radians, positional), as
-/// [`euler::to_euler`] does one at a time, including its handling of gimbal lock.
+/// [`crate::euler::to_euler`] does one at a time, including its handling of gimbal lock.
 ///
 /// `n` is `quats.len() / 4`; `out` must hold `3 n` floats.
 ///
 /// # Errors
 ///
 /// [`Error::OutOfRange`] or [`Error::WrongLength`] naming the slice that does not fit, or the
-/// error of [`euler::to_euler`] for the first quaternion it rejects (say, one of zero
+/// error of [`crate::euler::to_euler`] for the first quaternion it rejects (say, one of zero
 /// length); `out` then holds the angles of the elements before it.
 pub fn to_euler(order: EulerOrder, quats: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::ToEuler.count(&[quats.len(), out.len()])?;
     let (q, _) = quats.as_chunks::<4>();
     let (o, _) = out.as_chunks_mut::<3>();
     for (o, q) in o.iter_mut().zip(q) {
-        *o = euler::to_euler(order, quat(q))?;
+        *o = crate::euler::to_euler(order, quat(q))?;
     }
     Ok(())
 }
