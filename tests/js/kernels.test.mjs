@@ -5,7 +5,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import init, {
-  F32Buffer, composeTrs, eulerToQuats, hamiltonQuats, mulQuats, rotateVec3s, slerpQuats, slerpQuatsEach, transformPoints,
+  F32Buffer, composeTrs, eulerToQuats, quatsToEuler, hamiltonQuats, mulQuats, rotateVec3s, slerpQuats, slerpQuatsEach, transformPoints,
 } from "../../dist/nodrift.js";
 import { ALL_ORDERS, angleBetween, eulerRef, mat3Ref, qconj, qmul, qnormalize, randomQuat, rng, slerpRef } from "./helpers.mjs";
 
@@ -125,6 +125,31 @@ test("eulerToQuats matches the f64 reference within 2.5e-7 per component, all 24
         const sign = got.reduce((acc, v, k) => acc + v * want[k], 0) < 0 ? -1 : 1;
         const d = Math.max(...got.map((v, k) => Math.abs(v - sign * want[k])));
         assert.ok(d <= 2.5e-7, `eulerToQuats ${order} n=${n} element ${i}: ${got} vs ${want} (${d})`);
+      }
+    }
+  }
+});
+
+test("quatsToEuler: the angles' rotation within 1e-6 rad of the quaternion, all 24 orders, every length 0..41, near lock too", () => {
+  const r = rng(45);
+  for (const order of ALL_ORDERS) {
+    const proper = order[0] === order[2];
+    for (let n = 0; n <= 41; n++) {
+      // Every third element within 1e-4 rad of gimbal lock (the middle angle at its singular value).
+      const angles = vecs(r, n, 3).map((a, i) => {
+        if (i % 3) return a;
+        const lock = proper ? (i % 2 ? 0 : Math.PI) : (i % 2 ? 1 : -1) * Math.PI / 2;
+        return [a[0], lock + (r() * 2 - 1) * 1e-4, a[2]];
+      });
+      const qs = angles.map((a) => qnormalize(eulerRef(order, ...a)));
+      const [e, ok] = guarded(3 * n);
+      quatsToEuler(e, f32(qs), order);
+      ok(`quatsToEuler ${order} n=${n}`);
+      for (let i = 0; i < n; i++) {
+        const q = Array.from(new Float32Array(qs[i]));
+        const back = el(e, i, 3);
+        const d = angleBetween(q, eulerRef(order, ...back));
+        assert.ok(d <= 1e-6, `quatsToEuler ${order} n=${n} element ${i}: ${back} is ${d} rad off`);
       }
     }
   }

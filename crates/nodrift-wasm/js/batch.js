@@ -252,7 +252,12 @@ export function eulerToQuats(out, angles, ord = "XYZ") {
   return run("eulerToQuats", FROM_EULER, out, ["angles"], [angles], 0, order("eulerToQuats", ord));
 }
 
-/** Converts `n` quaternions into positional Euler angles of `order`. */
+/**
+ * Converts `n` quaternions into positional Euler angles of `order`, by the method of
+ * `Quat.toEuler` in f32 SIMD lanes: the rotation of the angles is within 1e-6 rad of the
+ * quaternion's, also near gimbal lock, where the first and third angles may split their sum
+ * differently from `Quat.toEuler` (the same rotation).
+ */
 export function quatsToEuler(out, quats, ord = "XYZ") {
   return run("quatsToEuler", TO_EULER, out, ["quats"], [quats], 0, order("quatsToEuler", ord));
 }

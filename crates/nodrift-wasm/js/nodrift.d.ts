@@ -364,7 +364,10 @@ export function rotateVec3s<T extends BatchOutput>(out: T, rotations: BatchInput
  * within 2.5e-7 per component of `Quat.fromEuler` (about 5e-7 rad).
  */
 export function eulerToQuats<T extends BatchOutput>(out: T, angles: BatchInput, order?: EulerOrder): T;
-/** Quaternions to positional Euler angle triples of `order`. @throws for a zero quaternion. */
+/**
+ * Quaternions to positional Euler angle triples of `order`, in f32 SIMD lanes: the rotation of
+ * the angles within 1e-6 rad of the quaternion's, also near gimbal lock. @throws for a zero quaternion.
+ */
 export function quatsToEuler<T extends BatchOutput>(out: T, quats: BatchInput, order?: EulerOrder): T;
 /** `out[i] = q[i] / |q[i]|` (in f64). @throws for a zero or non-finite quaternion. */
 export function normalizeQuats<T extends BatchOutput>(out: T, quats: BatchInput): T;

@@ -152,6 +152,10 @@ fn main() {
         let (a, b, c) = q.to_euler(glam_order(o).unwrap_or(EulerRot::XYZ));
         [a, b, c]
     });
+    let nd_batch_euler = euler_worst(|o, q| {
+        let mut out = [f32::NAN; 3];
+        batch::to_euler(o, &q.to_array(), &mut out).map_or([f32::NAN; 3], |()| out)
+    });
     let nd_from_euler = from_euler_worst(|order, angles| {
         let mut out = vec![0.0; angles.len() / 3 * 4];
         match batch::from_euler(order, angles, &mut out) {
@@ -200,6 +204,13 @@ fn main() {
         nd_euler.1,
         glam_euler.1,
         "three.js 3.1e-4 (f64), Babylon 7.5e-4 (f64)",
+    );
+    row(
+        "Euler round trip, batch (f32 SIMD), random and near lock (rad)",
+        "1e-6",
+        nd_batch_euler.0.max(nd_batch_euler.1),
+        glam_euler.0.max(glam_euler.1),
+        "-",
     );
     row(
         "Euler -> quat, batch (f32 SIMD), 24 orders (rad)",

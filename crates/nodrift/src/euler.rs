@@ -289,9 +289,11 @@ pub fn to_euler(order: EulerOrder, q: Quat) -> Result<[f32; 3]> {
     Ok(to_euler_f64(order, q).map(|v| v as f32))
 }
 
-/// The permuted quaternion parts `(a, b, c, d)` of Bernardes and Viollet, step 1, for the
-/// extrinsic form of `order`, and whether the sequence is proper and the permutation's sign.
-fn permuted(order: EulerOrder, q: DQuat) -> ([f64; 4], bool, f64) {
+/// The axis indices `(i, j, k)` of Bernardes and Viollet for the extrinsic form of `order`
+/// (`k` the third axis, also for proper sequences, where the sequence repeats `i`), whether
+/// the sequence is proper, and the sign of the permutation `(i, j, k)`: +1 for cyclic (XYZ),
+/// -1 otherwise.
+pub(crate) fn permutation(order: EulerOrder) -> ([usize; 3], bool, f64) {
     // The method is written for extrinsic sequences: intrinsic ones are the reversed sequence.
     let ext = if order.extrinsic {
         order
@@ -306,8 +308,14 @@ fn permuted(order: EulerOrder, q: DQuat) -> ([f64; 4], bool, f64) {
     } else {
         ext.axes[2].index()
     };
-    // The sign of the permutation (i, j, k): +1 for cyclic (XYZ), -1 otherwise.
     let sign = if (i + 1) % 3 == j { 1.0 } else { -1.0 };
+    ([i, j, k], proper, sign)
+}
+
+/// The permuted quaternion parts `(a, b, c, d)` of Bernardes and Viollet, step 1, for the
+/// extrinsic form of `order`, and whether the sequence is proper and the permutation's sign.
+fn permuted(order: EulerOrder, q: DQuat) -> ([f64; 4], bool, f64) {
+    let ([i, j, k], proper, sign) = permutation(order);
     let v = [q.x, q.y, q.z];
     let parts = if proper {
         [q.w, v[i], v[j], v[k] * sign]

@@ -9,7 +9,7 @@ mod reference;
 
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat3, Quat, Vec3};
-use nodrift::{interp, quat};
+use nodrift::{batch, interp, quat};
 use reference::{
     Rng, euler_cases, euler_matrix, mat3_of, matrix_angle, quat_angle, quat_matrix, slerp_matrix,
 };
@@ -287,4 +287,45 @@ fn squad_is_continuous_even_for_keys_far_apart() {
             prev = q;
         }
     }
+}
+
+/// The batch conversions work in f32 SIMD lanes: their round trip (the Euler angles of a
+/// batch of quaternions, against the reference matrix of those angles) holds the same
+/// 1e-6 rad, also within 1e-4 rad of gimbal lock, and so does Euler -> quaternion.
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn batch_euler_conversions_within_1e_6_rad_in_all_orders_and_at_gimbal_lock() {
+    let mut rng = Rng::new(3);
+    let (mut worst_to, mut worst_from) = (0.0f64, 0.0f64);
+    for order in EulerOrder::ALL {
+        let cases = euler_cases(order, &mut rng, 301);
+        let angles: Vec<f32> = cases.iter().flatten().map(|v| *v as f32).collect();
+        let mut quats = vec![0.0; angles.len() / 3 * 4];
+        batch::from_euler(order, &angles, &mut quats).expect("lengths fit");
+        let mut back = vec![0.0; angles.len()];
+        batch::to_euler(order, &quats, &mut back).expect("valid quaternions");
+        for ((q, a), b) in quats.chunks(4).zip(angles.chunks(3)).zip(back.chunks(3)) {
+            let q = Quat::from_slice(q);
+            let from = matrix_angle(
+                &quat_matrix(q),
+                &euler_matrix(order, [a[0], a[1], a[2]].map(f64::from)),
+            );
+            let to = matrix_angle(
+                &quat_matrix(q),
+                &euler_matrix(order, [b[0], b[1], b[2]].map(f64::from)),
+            );
+            assert!(
+                from <= 1e-6,
+                "{order} {a:?}: from_euler off by {from:e} rad"
+            );
+            assert!(
+                to <= 1e-6,
+                "{order} {a:?} -> {b:?}: to_euler off by {to:e} rad"
+            );
+            worst_from = worst_from.max(from);
+            worst_to = worst_to.max(to);
+        }
+    }
+    // Printed with --nocapture; the README's accuracy table has them (example `accuracy`).
+    println!("batch from_euler worst {worst_from:e} rad, to_euler worst {worst_to:e} rad");
 }

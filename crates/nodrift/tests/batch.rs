@@ -402,11 +402,16 @@ fn euler_kernels_match_per_element_for_all_orders() {
                     "{order} element {i}: {got:?} vs {q}"
                 );
             }
-            assert_eq!(
-                &back[3 * i..3 * i + 3],
-                &euler::to_euler(order, Quat::from_slice(got)).unwrap(),
-                "{order} element {i}"
-            );
+            // Away from gimbal lock (these angles are) the f32 extraction is within a few
+            // ulp of the per-element one (f64, rounded once); the round trip near lock is in
+            // the accuracy tests.
+            let want = euler::to_euler(order, Quat::from_slice(got)).unwrap();
+            for (g, w) in back[3 * i..3 * i + 3].iter().zip(want) {
+                assert!(
+                    (g - w).abs() <= 1e-6,
+                    "{order} element {i}: {back:?} vs {want:?}"
+                );
+            }
         }
     }
 }

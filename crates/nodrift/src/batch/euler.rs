@@ -85,3 +85,91 @@ pub(crate) fn four(order: EulerOrder, angles: &[f32; 12], out: &mut [f32; 16]) {
         }
     }
 }
+
+// Cephes atanf coefficients, on [-tan(pi/8), tan(pi/8)].
+const A1: f32 = -3.333_295e-1;
+const A2: f32 = 1.997_771_1e-1;
+const A3: f32 = -1.387_768_6e-1;
+const A4: f32 = 8.053_744_5e-2;
+const TAN_PI_8: f32 = 0.414_213_57;
+
+/// `atan2(y, x)` for finite `y`, `x` (not both zero: the callers do not use that lane).
+#[inline(always)]
+fn atan2(y: F32x4, x: F32x4) -> F32x4 {
+    use core::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    let t = ax.min(ay) / ax.max(ay);
+    let one = F32x4::splat(1.0);
+    let big = F32x4::splat(TAN_PI_8).lt(t);
+    let u = F32x4::select(big, (t - one) / (t + one), t);
+    let z = u * u;
+    let p = (((F32x4::splat(A4) * z + F32x4::splat(A3)) * z + F32x4::splat(A2)) * z
+        + F32x4::splat(A1))
+        * z
+        * u
+        + u;
+    let r = F32x4::select(big, F32x4::splat(FRAC_PI_4) + p, p);
+    let r = F32x4::select(ax.lt(ay), F32x4::splat(FRAC_PI_2) - r, r);
+    let r = F32x4::select(x.lt(F32x4::splat(0.0)), F32x4::splat(PI) - r, r);
+    F32x4::select(y.lt(F32x4::splat(0.0)), -r, r)
+}
+
+/// Four quaternions to Euler angles of `order` (16 floats in, 12 out), by the same method as
+/// [`euler::to_euler`] (Bernardes and Viollet's `atan2` formulas) in f32 lanes. Returns the
+/// lanes it could not take (zero, tiny, huge or non-finite quaternions, and `w = 0`, where the
+/// per-element conversion's choice between `q` and `-q` depends on the other components):
+/// the caller converts those per element.
+#[inline(always)]
+pub(crate) fn to_four(order: EulerOrder, q: &[f32; 16], out: &mut [f32; 12]) -> [bool; 4] {
+    use core::f32::consts::{FRAC_PI_2, PI};
+    let [x, y, z, w] = lanes::load4(q);
+    let zero = F32x4::splat(0.0);
+    let n2 = F32x4::dot4([x, y, z, w], [x, y, z, w]);
+    let ok = F32x4::splat(1e-30)
+        .lt(n2)
+        .and(n2.lt(F32x4::splat(1e30)))
+        .and(zero.lt(w.abs()));
+    // The hemisphere w > 0, as the per-element conversion takes it (the angles of q and -q).
+    let s = F32x4::select(w.lt(zero), F32x4::splat(-1.0), F32x4::splat(1.0));
+    let (v, w) = ([x * s, y * s, z * s], w * s);
+    let ([i, j, k], proper, sign) = euler::permutation(order);
+    let sign = if sign < 0.0 { -1.0 } else { 1.0 };
+    let vk = v[k] * F32x4::splat(sign);
+    let [a, b, c, d] = if proper {
+        [w, v[i], v[j], vk]
+    } else {
+        [w - v[j], v[i] + vk, v[j] + w, vk - v[i]]
+    };
+    let ab = (a * a + b * b).sqrt();
+    let cd = (c * c + d * d).sqrt();
+    let two = F32x4::splat(2.0);
+    let mut middle = two * atan2(cd, ab);
+    let (half_sum, half_diff) = (atan2(b, a), atan2(d, c));
+    // At the singularity exactly, only one combination of the outer angles is defined; it all
+    // goes into the angle that ends up first (see `euler::to_euler`).
+    let ext = order.is_extrinsic();
+    let (lock_sum, lock_diff) = (cd.eq(zero), ab.eq(zero));
+    let (sum2, diff2) = (two * half_sum, two * half_diff);
+    let (locked_first, locked_third) = if ext {
+        (F32x4::select(lock_sum, sum2, -diff2), zero)
+    } else {
+        (zero, F32x4::select(lock_sum, sum2, diff2))
+    };
+    let locked = lock_sum.or(lock_diff);
+    let mut first = F32x4::select(locked, locked_first, half_sum - half_diff);
+    let mut third = F32x4::select(locked, locked_third, half_sum + half_diff);
+    if !proper {
+        third = third * F32x4::splat(sign);
+        middle = middle - F32x4::splat(FRAC_PI_2);
+    }
+    if !ext {
+        core::mem::swap(&mut first, &mut third);
+    }
+    let wrap = |x: F32x4| {
+        let tau = F32x4::splat(2.0 * PI);
+        let x = F32x4::select(F32x4::splat(PI).lt(x), x - tau, x);
+        F32x4::select(x.lt(F32x4::splat(-PI)), x + tau, x)
+    };
+    lanes::store3([wrap(first), middle, wrap(third)], out);
+    ok.to_array().map(|ok| !ok)
+}

@@ -622,8 +622,16 @@ pub fn from_euler(order: EulerOrder, angles: &[f32], out: &mut [f32]) -> Result<
     Ok(())
 }
 
-/// Converts `n` quaternions into Euler angles of `order` (radians, positional), as
-/// [`crate::euler::to_euler`] does one at a time, including its handling of gimbal lock.
+/// Converts `n` quaternions into Euler angles of `order` (radians, positional), by the
+/// method of [`crate::euler::to_euler`] (one `atan2` formula for all orders, the same ranges,
+/// the same handling of gimbal lock).
+///
+/// Computed in f32, four at a time, with a polynomial `atan2`: the rotation of the angles is
+/// within 1e-6 rad of the quaternion's (measured worst about 6e-7), also near gimbal lock.
+/// Away from lock the angles are within a few ulp of the per-element ones; near it the
+/// first and third angles can split their sum differently (each split is the same rotation).
+/// Zero, tiny, huge and non-finite quaternions, and those with `w = 0` exactly, are
+/// converted per element by [`crate::euler::to_euler`] (which reports the invalid ones).
 ///
 /// `n` is `quats.len() / 4`; `out` must hold `3 n` floats.
 ///
@@ -634,10 +642,32 @@ pub fn from_euler(order: EulerOrder, angles: &[f32], out: &mut [f32]) -> Result<
 /// length); `out` then holds the angles of the elements before it.
 pub fn to_euler(order: EulerOrder, quats: &[f32], out: &mut [f32]) -> Result<()> {
     Kernel::ToEuler.count(&[quats.len(), out.len()])?;
-    let (q, _) = quats.as_chunks::<4>();
-    let (o, _) = out.as_chunks_mut::<3>();
-    for (o, q) in o.iter_mut().zip(q) {
-        *o = crate::euler::to_euler(order, quat(q))?;
+    let (q4, q1) = quats.as_chunks::<16>();
+    let (o4, o1) = out.as_chunks_mut::<12>();
+    // Lanes the kernel cannot take are converted per element, which also reports the error
+    // of the first invalid quaternion.
+    let redo = |q: &[f32; 16], o: &mut [f32; 12], used: usize, left: [bool; 4]| -> Result<()> {
+        let (q, _) = q.as_chunks::<4>();
+        let (o, _) = o.as_chunks_mut::<3>();
+        for k in (0..used).filter(|&k| left[k]) {
+            o[k] = crate::euler::to_euler(order, quat(&q[k]))?;
+        }
+        Ok(())
+    };
+    let mut lines = 0;
+    for g in 0..o4.len() {
+        lines |= ahead(q4, g) | ahead(o4, g);
+        let left = euler::to_four(order, &q4[g], &mut o4[g]);
+        if left.contains(&true) {
+            redo(&q4[g], &mut o4[g], 4, left)?;
+        }
+    }
+    core::hint::black_box(lines);
+    if !o1.is_empty() {
+        let (q, mut o) = (padded(q1, IDENTITY4), [0.0; 12]);
+        let left = euler::to_four(order, &q, &mut o);
+        redo(&q, &mut o, q1.len() / 4, left)?;
+        o1.copy_from_slice(&o[..o1.len()]);
     }
     Ok(())
 }
