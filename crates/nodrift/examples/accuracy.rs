@@ -2,6 +2,8 @@
 //! the same process on the same inputs. `cargo run -p nodrift --example accuracy`
 //! (add `--release` to make it quicker; the numbers are the same).
 #![allow(missing_docs)]
+// It measures glam's lossy methods next to nodrift's, on purpose (see clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 #[path = "../tests/reference/mod.rs"]
 mod reference;

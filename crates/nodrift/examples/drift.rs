@@ -14,7 +14,9 @@ use std::fmt::Write as _;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use nodrift::drift::{Params, RotationSource, Simulator, StrategyResult};
+use nodrift::drift::{
+    Params, RotationSource, SEED_TABLE, Simulator, StrategyResult, human_duration,
+};
 use nodrift::glam::Vec3;
 
 const USAGE: &str = "usage: drift [--frames N] [--json] [--scale S | --scale X,Y,Z] [--angle RAD] [--axis X,Y,Z] [--source fresh|fresh_f64|incremental] [--grid G] [--mantissa-bits B]";
@@ -87,27 +89,19 @@ fn run() -> Result<(), String> {
             "\n{}: max scale error {:e}, max matrix scale error {:e}, max orthogonality error {:e}",
             r.strategy, r.max_scale_error, r.max_matrix_scale_error, r.max_orthogonality_error
         );
-        println!("Rate\tFrame\tTime (at 60 Hz)");
-        for row in r.table() {
+        println!("Rate\tFrame\tTime (at 60 Hz)\tThe seed's naive path");
+        for (row, seed) in r.table().iter().zip(SEED_TABLE) {
+            let seed = format!("{}\t{}", seed.frame, seed.time);
             match (row.frame, row.seconds_at_60hz) {
-                (Some(f), Some(s)) => println!("{:.5}\t{f}\t{}", row.rate, human_time(s)),
-                _ => println!("{:.5}\t-\tnot reached", row.rate),
+                (Some(f), Some(s)) => {
+                    println!("{:.5}\t{f}\t{}\t{seed}", row.rate, human_duration(s));
+                }
+                _ => println!("{:.5}\t-\tnot reached\t{seed}", row.rate),
             }
         }
     }
     println!("\n{timing}");
     Ok(())
-}
-
-/// Like the seed: "3 s", "2 min", "1.5 h".
-fn human_time(s: f64) -> String {
-    if s < 59.5 {
-        format!("{s:.0} s")
-    } else if s < 3570.0 {
-        format!("{:.0} min", s / 60.0)
-    } else {
-        format!("{:.1} h", s / 3600.0)
-    }
 }
 
 fn to_json(frames: u64, results: &[StrategyResult]) -> String {

@@ -42,11 +42,66 @@
 use core::fmt;
 use core::str::FromStr;
 
-use glam::{Mat3, Mat4, Quat, Vec3};
+use glam::{DVec3, Mat3, Mat4, Quat, Vec3};
 
 use crate::error::{Error, Result};
-use crate::matrix;
 use crate::trs::Trs;
+use crate::{batch, matrix, quat};
+
+/// One row of the seed's own table: the relative scale error, the first frame at which the
+/// naive path reached it, and that frame's time at 60 Hz, as the seed prints it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SeedRow {
+    /// The relative scale error (one of [`RATES`]).
+    pub rate: f64,
+    /// The frame at which the seed's naive matrix reached it.
+    pub frame: u64,
+    /// The time at 60 Hz, as printed in the seed.
+    pub time: &'static str,
+}
+
+/// The seed's table, as printed in the source document: what [`Params::default`] reproduces
+/// (see the tests, the `drift` example and the playground's drift view).
+pub const SEED_TABLE: [SeedRow; 10] = {
+    const fn row(rate: f64, frame: u64, time: &'static str) -> SeedRow {
+        SeedRow { rate, frame, time }
+    }
+    [
+        row(1e-5, 202, "3 s"),
+        row(2e-5, 437, "7 s"),
+        row(5e-5, 897, "15 s"),
+        row(1e-4, 1654, "28 s"),
+        row(2e-4, 3511, "58 s"),
+        row(5e-4, 8823, "2 min"),
+        row(1e-3, 16955, "4 min"),
+        row(2e-3, 24605, "7 min"),
+        row(5e-3, 52203, "15 min"),
+        row(1e-2, 100575, "28 min"),
+    ]
+};
+
+/// A duration for people, as the seed writes them: "3 s", "4 min", "1.5 h", "2.3 days".
+///
+/// ```
+/// use nodrift::drift::human_duration;
+/// assert_eq!(human_duration(202.0 / 60.0), "3 s");
+/// assert_eq!(human_duration(16955.0 / 60.0), "5 min");
+/// assert_eq!(human_duration(5400.0), "1.5 h");
+/// assert_eq!(human_duration(200_000.0), "2.3 days");
+/// ```
+#[must_use]
+pub fn human_duration(seconds: f64) -> String {
+    // Each unit up to where its rounded value would read as the next one ("60 s", "24.0 h").
+    if seconds < 59.5 {
+        format!("{seconds:.0} s")
+    } else if seconds < 3570.0 {
+        format!("{:.0} min", seconds / 60.0)
+    } else if seconds < 86_220.0 {
+        format!("{:.1} h", seconds / 3600.0)
+    } else {
+        format!("{:.1} days", seconds / 86_400.0)
+    }
+}
 
 /// The rates of the seed's table: relative scale errors, from 1e-5 to 1e-2.
 pub const RATES: [f64; 10] = [1e-5, 2e-5, 5e-5, 1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2];
@@ -292,7 +347,7 @@ impl StrategyResult {
 pub struct Simulator {
     params: Params,
     axis: Vec3,
-    axis_f64: [f64; 3],
+    axis_f64: DVec3,
     step_quat: Quat,
     step_mat: Mat3,
     rotation: Quat,
@@ -346,22 +401,18 @@ impl Simulator {
                 expected: "1 to 1000",
             });
         }
-        let a = [params.axis.x, params.axis.y, params.axis.z].map(f64::from);
-        let len = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-        if len == 0.0 {
-            return Err(Error::ZeroLength { arg: "axis" });
-        }
-        let axis_f64 = a.map(|c| c / len);
+        let axis_f64 = quat::unit_dvec3(params.axis, "axis")?;
         // As an engine normalizes it, in f32, so that FreshFromAngle keeps the engine's rounding.
         // Where f32 cannot (a denormal axis, whose squared length underflows to 0, or a huge
         // one, whose squared length overflows), the f64 direction rounded once: the same as the
         // f32 normalization of a normal-sized axis along it, to within rounding.
-        let axis = params.axis.try_normalize().unwrap_or_else(|| {
-            Vec3::new(axis_f64[0] as f32, axis_f64[1] as f32, axis_f64[2] as f32)
-        });
+        let axis = params
+            .axis
+            .try_normalize()
+            .unwrap_or_else(|| axis_f64.as_vec3());
         let step = f64::from(params.angle_per_frame);
         let step_quat = match params.source {
-            RotationSource::FreshFromAngleF64 => quat_f64(axis_f64, step),
+            RotationSource::FreshFromAngleF64 => quat::axis_angle_f64(axis_f64, step).as_quat(),
             _ => quat_f32(axis, step),
         };
         let s0 = params.scale;
@@ -447,9 +498,12 @@ impl Simulator {
         let angle = || (n as f64 * f64::from(self.params.angle_per_frame)) % core::f64::consts::TAU;
         let q = match self.params.source {
             RotationSource::FreshFromAngle => quat_f32(self.axis, angle()),
-            RotationSource::FreshFromAngleF64 => quat_f64(self.axis_f64, angle()),
+            RotationSource::FreshFromAngleF64 => {
+                quat::axis_angle_f64(self.axis_f64, angle()).as_quat()
+            }
             RotationSource::IncrementalProduct => {
-                normalize_scalar(mul_scalar(self.rotation, self.step_quat))
+                let [a, b] = [self.rotation, self.step_quat].map(|q| q.to_array());
+                normalize_scalar(Quat::from_array(batch::hamilton(a, b)))
             }
         };
         self.rotation = q;
@@ -507,12 +561,7 @@ impl StrategyResult {
     fn measure(&mut self, n: u64) {
         let m = Mat3::from_mat4(self.matrix);
         let err = rel_error(self.scale, self.initial_scale);
-        let lengths = Vec3::new(
-            length_f64(m.x_axis),
-            length_f64(m.y_axis),
-            length_f64(m.z_axis),
-        );
-        let matrix_err = rel_error(lengths, self.initial_scale);
+        let matrix_err = rel_error(matrix::scale_of(&self.matrix), self.initial_scale);
         let ortho = matrix::orthogonality_error_f64(&m);
         self.scale_error = err;
         self.max_scale_error = self.max_scale_error.max(err);
@@ -541,13 +590,6 @@ fn rel_error(a: Vec3, b: Vec3) -> f64 {
     e(a.x, b.x).max(e(a.y, b.y)).max(e(a.z, b.z))
 }
 
-#[inline]
-fn length_f64(v: Vec3) -> f32 {
-    let [x, y, z] = [v.x, v.y, v.z].map(f64::from);
-    // The f64 length of f32 entries, rounded once; within half an ulp of the exact length.
-    (x * x + y * y + z * z).sqrt() as f32
-}
-
 /// glam's `Quat::from_axis_angle` in `f32`, with correctly rounded `sin` and `cos`.
 #[inline]
 fn quat_f32(axis: Vec3, angle: f64) -> Quat {
@@ -555,29 +597,6 @@ fn quat_f32(axis: Vec3, angle: f64) -> Quat {
     let (s, c) = f64::from(half).sin_cos();
     let (s, c) = (s as f32, c as f32);
     Quat::from_xyzw(axis.x * s, axis.y * s, axis.z * s, c)
-}
-
-/// A unit quaternion for `angle` about the unit `axis`, computed in `f64` and rounded once.
-#[inline]
-fn quat_f64(axis: [f64; 3], angle: f64) -> Quat {
-    let (s, c) = (0.5 * angle).sin_cos();
-    Quat::from_xyzw(
-        (axis[0] * s) as f32,
-        (axis[1] * s) as f32,
-        (axis[2] * s) as f32,
-        c as f32,
-    )
-}
-
-/// The Hamilton product `a * b` in scalar `f32`, in a fixed order (SIMD backends may differ).
-#[inline]
-fn mul_scalar(a: Quat, b: Quat) -> Quat {
-    Quat::from_xyzw(
-        a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-        a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-        a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-        a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-    )
 }
 
 #[inline]

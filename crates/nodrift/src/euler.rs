@@ -23,7 +23,7 @@ use core::str::FromStr;
 
 use crate::fmath::atan2;
 
-use glam::{DQuat, Quat};
+use glam::{DQuat, Quat, Vec3};
 
 use crate::error::{Error, Result};
 use crate::quat::{canonical_f64, unit_f64};
@@ -40,12 +40,32 @@ pub enum Axis {
 }
 
 impl Axis {
+    /// The axis's index: 0 for x, 1 for y, 2 for z.
     #[inline]
-    pub(crate) const fn index(self) -> usize {
+    #[must_use]
+    pub const fn index(self) -> usize {
         match self {
             Self::X => 0,
             Self::Y => 1,
             Self::Z => 2,
+        }
+    }
+
+    /// The unit vector along the axis.
+    ///
+    /// ```
+    /// use nodrift::{euler::Axis, glam::Vec3};
+    /// assert_eq!(Axis::Y.unit(), Vec3::Y);
+    /// assert_eq!(Axis::Z.index(), 2);
+    /// assert_eq!(Axis::X.letter(), 'X');
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn unit(self) -> Vec3 {
+        match self {
+            Self::X => Vec3::X,
+            Self::Y => Vec3::Y,
+            Self::Z => Vec3::Z,
         }
     }
 

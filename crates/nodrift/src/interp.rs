@@ -11,7 +11,7 @@ use crate::fmath::{atan2, sin_cos};
 use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 
 use crate::error::{Error, Result};
-use crate::quat::{canonical_f64, unit_f64};
+use crate::quat::{canonical_f64, unit_dvec3, unit_f64};
 
 /// Spherical linear interpolation from `a` (at `t = 0`) to `b` (at `t = 1`) along the shorter
 /// arc, at constant angular speed.
@@ -322,18 +322,6 @@ fn normalized(q: DQuat, arg: &'static str) -> Result<Quat> {
         return Err(Error::ZeroLength { arg });
     }
     Ok((q / len).as_quat())
-}
-
-fn unit_dvec3(v: Vec3, arg: &'static str) -> Result<DVec3> {
-    if !v.is_finite() {
-        return Err(Error::NonFinite { arg });
-    }
-    let d = v.as_dvec3();
-    let len = d.length();
-    if len == 0.0 {
-        return Err(Error::ZeroLength { arg });
-    }
-    Ok(d / len)
 }
 
 fn inputs(a: Quat, b: Quat, t: f32) -> Result<(DQuat, DQuat, f64)> {

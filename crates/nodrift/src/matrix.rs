@@ -18,7 +18,7 @@
 //! are. Rotations are unit quaternions: these functions do not normalize them, as the seed's
 //! listings do not (a non-unit quaternion scales the matrix by its squared length).
 
-use glam::{Mat3, Mat4, Quat, Vec3, Vec4};
+use glam::{DMat3, DVec3, Mat3, Mat4, Quat, Vec3, Vec4};
 
 use crate::error::{Error, Result};
 
@@ -40,11 +40,15 @@ use crate::error::{Error, Result};
 #[inline]
 #[must_use]
 pub fn scale_of(m: &Mat4) -> Vec3 {
-    let len = |c: Vec4| {
-        let v = to_f64(c.truncate());
-        dot(v, v).sqrt() as f32
-    };
+    let len = |c: Vec4| length_f64(c.truncate());
     Vec3::new(len(m.x_axis), len(m.y_axis), len(m.z_axis))
+}
+
+/// The length of `v` computed in f64 and rounded once: within half an ulp of the exact
+/// length, and finite for every finite `v` whose length fits in f32.
+#[inline]
+fn length_f64(v: Vec3) -> f32 {
+    v.as_dvec3().length() as f32
 }
 
 /// How far the upper 3x3 of `m` is from rotation times scale: the largest |cos| of the angle
@@ -69,19 +73,23 @@ pub fn orthogonality_error(m: &Mat4) -> f32 {
 /// [`orthogonality_error`] of a 3x3, in full `f64` (the drift simulator records this).
 #[must_use]
 pub(crate) fn orthogonality_error_f64(m: &Mat3) -> f64 {
-    let c = [to_f64(m.x_axis), to_f64(m.y_axis), to_f64(m.z_axis)];
-    let len = [
-        dot(c[0], c[0]).sqrt(),
-        dot(c[1], c[1]).sqrt(),
-        dot(c[2], c[2]).sqrt(),
-    ];
+    shear_f64(&m.as_dmat3())
+}
+
+/// The largest |cos| of the angle between two columns of `a`: 0 for orthogonal columns, 1
+/// when a column is zero, NaN for NaN input. The one shear metric of the crate
+/// ([`orthogonality_error`], the drift simulator, [`crate::trs::Trs::from_mat4`]).
+#[must_use]
+pub(crate) fn shear_f64(a: &DMat3) -> f64 {
+    let c = [a.x_axis, a.y_axis, a.z_axis];
+    let len = c.map(DVec3::length);
     if len.iter().any(|l| l.is_nan()) {
         return f64::NAN;
     }
     if len.contains(&0.0) {
         return 1.0;
     }
-    let cos = |i: usize, j: usize| (dot(c[i], c[j]) / (len[i] * len[j])).abs();
+    let cos = |i: usize, j: usize| (c[i].dot(c[j]) / (len[i] * len[j])).abs();
     cos(0, 1).max(cos(0, 2)).max(cos(1, 2))
 }
 
@@ -253,33 +261,26 @@ pub fn orthonormalize_gram_schmidt(m: &mut Mat4) -> Result<()> {
     if !m3.is_finite() {
         return Err(Error::NonFinite { arg: "m" });
     }
-    let c = [to_f64(m3.x_axis), to_f64(m3.y_axis), to_f64(m3.z_axis)];
-    let len = [
-        dot(c[0], c[0]).sqrt(),
-        dot(c[1], c[1]).sqrt(),
-        dot(c[2], c[2]).sqrt(),
-    ];
+    let c = [m3.x_axis, m3.y_axis, m3.z_axis].map(Vec3::as_dvec3);
+    let len = c.map(DVec3::length);
     let singular = || Error::SingularMatrix {
         determinant: m3.determinant(),
     };
     // A projection residual this small relative to the column is rounding noise, not a direction.
     const DEPENDENT: f64 = 1e-6;
-    let mut u = [[0.0; 3]; 3];
+    let mut u = [DVec3::ZERO; 3];
     for i in 0..3 {
         let mut v = c[i];
         for done in u.iter().take(i) {
-            v = sub(v, scale(*done, dot(*done, v)));
+            v -= *done * done.dot(v);
         }
-        let l = dot(v, v).sqrt();
+        let l = v.length();
         if l <= DEPENDENT * len[i] {
             return Err(singular());
         }
-        u[i] = scale(v, 1.0 / l);
+        u[i] = v / l;
     }
-    let col = |i: usize| {
-        let v = scale(u[i], len[i]);
-        Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32)
-    };
+    let col = |i: usize| (u[i] * len[i]).as_vec3();
     let cols = [col(0), col(1), col(2)];
     // A column whose length exceeds f32::MAX cannot be written back with that length.
     if !cols.iter().all(|c| c.is_finite()) {
@@ -300,26 +301,4 @@ fn set_3x3(m: &mut Mat4, rotation: Mat3, scale: Vec3) {
     m.x_axis = Vec4::from((rotation.x_axis * scale.x, m.x_axis.w));
     m.y_axis = Vec4::from((rotation.y_axis * scale.y, m.y_axis.w));
     m.z_axis = Vec4::from((rotation.z_axis * scale.z, m.z_axis.w));
-}
-
-type V = [f64; 3];
-
-#[inline]
-fn to_f64(v: Vec3) -> V {
-    [f64::from(v.x), f64::from(v.y), f64::from(v.z)]
-}
-
-#[inline]
-fn dot(a: V, b: V) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-#[inline]
-fn sub(a: V, b: V) -> V {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline]
-fn scale(a: V, s: f64) -> V {
-    [a[0] * s, a[1] * s, a[2] * s]
 }

@@ -249,14 +249,7 @@ pub fn from_axis_angle(axis: Vec3, angle: f32) -> Result<Quat> {
     if !angle.is_finite() {
         return Err(Error::NonFinite { arg: "angle" });
     }
-    let a = axis.as_dvec3();
-    let len = a.length();
-    if len == 0.0 {
-        return Err(Error::ZeroLength { arg: "axis" });
-    }
-    let (s, c) = sin_cos(f64::from(angle) * 0.5);
-    let v = a * (s / len);
-    Ok(DQuat::from_xyzw(v.x, v.y, v.z, c).as_quat())
+    Ok(axis_angle_f64(unit_dvec3(axis, "axis")?, f64::from(angle)).as_quat())
 }
 
 /// The axis (unit) and angle (radians, in `[0, pi]`) of the rotation `q`, the inverse of Eq. 4.
@@ -376,6 +369,28 @@ pub fn angle_between(a: Quat, b: Quat) -> Result<f32> {
     Ok(angle_between_f64(a, b) as f32)
 }
 
+/// The angle in radians, in `[0, pi]`, between two vectors: `atan2(|a x b|, a . b)` in f64.
+///
+/// Accurate for every angle. (`acos` of the normalized dot product, glam's `Vec3::angle_between`,
+/// loses half the digits near 0 and pi: in f32 it reads angles below about 3e-4 rad as 0.)
+///
+/// # Errors
+///
+/// [`Error::NonFinite`] or [`Error::ZeroLength`] naming `a` or `b`.
+///
+/// ```
+/// use nodrift::{glam::Vec3, quat};
+/// let a = Vec3::X;
+/// let b = Vec3::new(1.0, 1e-5, 0.0);
+/// assert!((quat::vector_angle(a, b)? - 1e-5).abs() < 1e-11);
+/// assert_eq!(a.angle_between(b), 0.0); // glam's acos form
+/// # Ok::<(), nodrift::Error>(())
+/// ```
+pub fn vector_angle(a: Vec3, b: Vec3) -> Result<f32> {
+    let (a, b) = (unit_dvec3(a, "a")?, unit_dvec3(b, "b")?);
+    Ok(atan2(a.cross(b).length(), a.dot(b)) as f32)
+}
+
 /// `angle_between` for already normalized f64 quaternions.
 pub(crate) fn angle_between_f64(a: DQuat, b: DQuat) -> f64 {
     let d = a.conjugate() * b;
@@ -384,7 +399,8 @@ pub(crate) fn angle_between_f64(a: DQuat, b: DQuat) -> f64 {
 }
 
 /// Shepperd's method on an orthonormal f64 matrix; returns a unit quaternion with `w >= 0`.
-fn shepperd(r: &DMat3) -> DQuat {
+/// The one matrix -> quaternion of the crate ([`from_mat3`], [`crate::trs::Trs::from_mat4`]).
+pub(crate) fn shepperd(r: &DMat3) -> DQuat {
     let (m00, m11, m22) = (r.x_axis.x, r.y_axis.y, r.z_axis.z);
     // Column-major: r.col(j)[i] is entry (i, j).
     let m01 = r.y_axis.x;
@@ -446,6 +462,28 @@ pub(crate) fn canonical_f64(q: Quat, arg: &'static str) -> Result<DQuat> {
     } else {
         d
     })
+}
+
+/// `v` normalized in f64: the one "unit direction, or the error naming `arg`" of the crate
+/// (axes, directions of `look_rotation` and `from_to`, the drift simulator's axis).
+pub(crate) fn unit_dvec3(v: Vec3, arg: &'static str) -> Result<DVec3> {
+    if !v.is_finite() {
+        return Err(Error::NonFinite { arg });
+    }
+    let d = v.as_dvec3();
+    let len = d.length();
+    if len == 0.0 {
+        return Err(Error::ZeroLength { arg });
+    }
+    Ok(d / len)
+}
+
+/// The rotation by `angle` about the unit `axis`, `[axis sin(angle/2), cos(angle/2)]`, in f64
+/// (Eq. 4): the one axis-angle formula of the crate.
+#[inline]
+pub(crate) fn axis_angle_f64(axis: DVec3, angle: f64) -> DQuat {
+    let (s, c) = sin_cos(angle * 0.5);
+    DQuat::from_xyzw(axis.x * s, axis.y * s, axis.z * s, c)
 }
 
 /// `q` normalized (through f64), or the error naming `arg`.

@@ -18,7 +18,7 @@
 
 use core::cmp::Ordering;
 
-use glam::{Mat4, Quat, Vec3, Vec4, Vec4Swizzles};
+use glam::{DMat3, DVec3, Mat3, Mat4, Quat, Vec3, Vec4, Vec4Swizzles};
 
 use crate::error::{Error, Result};
 
@@ -427,7 +427,7 @@ impl Trs {
     pub fn from_mat4_with_tolerance(m: &Mat4, shear_tolerance: f32) -> Result<Self> {
         let a = affine_3x3(m)?;
         let (len, det) = check_regular(&a)?;
-        let shear = shear_of(&a, len);
+        let shear = crate::matrix::shear_f64(&a);
         // Written so that a NaN tolerance accepts nothing.
         if !matches!(
             shear.partial_cmp(&f64::from(shear_tolerance)),
@@ -438,18 +438,18 @@ impl Trs {
             });
         }
         let sign = if det < 0.0 { -1.0 } else { 1.0 };
-        let n = [
-            scale3(a[0], sign / len[0]),
-            scale3(a[1], 1.0 / len[1]),
-            scale3(a[2], 1.0 / len[2]),
-        ];
+        let n = DMat3::from_cols(
+            a.x_axis * (sign / len.x),
+            a.y_axis / len.y,
+            a.z_axis / len.z,
+        );
         let r = nearest_orthogonal(n).ok_or(Error::SingularMatrix {
             determinant: det as f32,
         })?;
         Ok(Self::new(
             m.w_axis.truncate(),
-            quat_from_rotation(&r),
-            to_f32_scale([sign * len[0], len[1], len[2]])?,
+            crate::quat::shepperd(&r).as_quat(),
+            to_f32_scale(DVec3::new(sign * len.x, len.y, len.z))?,
         ))
     }
 }
@@ -483,25 +483,21 @@ pub fn decompose_polar(m: &Mat4) -> Result<Polar> {
         determinant: det as f32,
     })?;
     if det < 0.0 {
-        q[0] = scale3(q[0], -1.0);
+        q.x_axis = -q.x_axis;
     }
-    let s = [dot3(q[0], a[0]), dot3(q[1], a[1]), dot3(q[2], a[2])];
-    let mut residual = 0.0;
-    for j in 0..3 {
-        for i in 0..3 {
-            residual += (a[j][i] - q[j][i] * s[j]).powi(2);
-        }
-    }
+    let s = DVec3::new(
+        q.x_axis.dot(a.x_axis),
+        q.y_axis.dot(a.y_axis),
+        q.z_axis.dot(a.z_axis),
+    );
+    let residual = frobenius(&(a - q * DMat3::from_diagonal(s)));
     Ok(Polar {
         translation: m.w_axis.truncate(),
-        rotation: quat_from_rotation(&q),
+        rotation: crate::quat::shepperd(&q).as_quat(),
         scale: to_f32_scale(s)?,
-        residual: residual.sqrt() as f32,
+        residual: residual as f32,
     })
 }
-
-/// A 3x3 in `f64`, as three columns.
-type M3 = [[f64; 3]; 3];
 
 #[inline]
 fn is_identity(q: Quat) -> bool {
@@ -509,22 +505,21 @@ fn is_identity(q: Quat) -> bool {
 }
 
 /// The upper 3x3 in `f64`, after checking that `m` is finite and affine.
-fn affine_3x3(m: &Mat4) -> Result<M3> {
+fn affine_3x3(m: &Mat4) -> Result<DMat3> {
     if !m.is_finite() {
         return Err(Error::NonFinite { arg: "m" });
     }
     if (m.row(3) - Vec4::W).abs().max_element() > PROJECTIVE_TOLERANCE {
         return Err(Error::ProjectiveMatrix);
     }
-    let col = |c: Vec4| [c.x, c.y, c.z].map(f64::from);
-    Ok([col(m.x_axis), col(m.y_axis), col(m.z_axis)])
+    Ok(Mat3::from_mat4(*m).as_dmat3())
 }
 
 /// The column lengths and the determinant, or an error if the 3x3 is singular.
-fn check_regular(a: &M3) -> Result<([f64; 3], f64)> {
-    let len = a.map(|c| dot3(c, c).sqrt());
-    let det = det3(a);
-    if det.abs() <= SINGULAR_RATIO * len[0] * len[1] * len[2] {
+fn check_regular(a: &DMat3) -> Result<(DVec3, f64)> {
+    let len = DVec3::new(a.x_axis.length(), a.y_axis.length(), a.z_axis.length());
+    let det = a.determinant();
+    if det.abs() <= SINGULAR_RATIO * len.x * len.y * len.z {
         return Err(Error::SingularMatrix {
             determinant: det as f32,
         });
@@ -533,8 +528,8 @@ fn check_regular(a: &M3) -> Result<([f64; 3], f64)> {
 }
 
 /// The scale in `f32`, or an error if it does not fit (columns of length above `f32::MAX`).
-fn to_f32_scale(s: [f64; 3]) -> Result<Vec3> {
-    let v = Vec3::new(s[0] as f32, s[1] as f32, s[2] as f32);
+fn to_f32_scale(s: DVec3) -> Result<Vec3> {
+    let v = s.as_vec3();
     if v.is_finite() {
         Ok(v)
     } else {
@@ -545,132 +540,51 @@ fn to_f32_scale(s: [f64; 3]) -> Result<Vec3> {
     }
 }
 
-/// The largest |cos| between two columns.
-fn shear_of(a: &M3, len: [f64; 3]) -> f64 {
-    let cos = |i: usize, j: usize| (dot3(a[i], a[j]) / (len[i] * len[j])).abs();
-    cos(0, 1).max(cos(0, 2)).max(cos(1, 2))
-}
-
 /// The orthogonal polar factor of `a` (Higham's Newton iteration with Frobenius-norm scaling),
 /// or `None` if `a` is singular. Quadratic convergence: a nearly orthogonal input takes 2-3 steps.
-fn nearest_orthogonal(a: M3) -> Option<M3> {
+fn nearest_orthogonal(a: DMat3) -> Option<DMat3> {
     let mut x = a;
     for _ in 0..64 {
         let inv_t = inverse_transpose(&x)?;
-        let diff_so_far = frobenius(&sub33(&x, &inv_t));
+        let diff_so_far = frobenius(&(x - inv_t));
         // Scaling speeds up the first steps; near convergence it only adds rounding.
         let g = if diff_so_far > 1e-3 {
             (frobenius(&inv_t) / frobenius(&x)).sqrt()
         } else {
             1.0
         };
-        let next: M3 = core::array::from_fn(|j| {
-            core::array::from_fn(|i| 0.5 * (g * x[j][i] + inv_t[j][i] / g))
-        });
-        let step = frobenius(&sub33(&next, &x));
+        let next = (x * g + inv_t / g) * 0.5;
+        let step = frobenius(&(next - x));
         x = next;
         if step <= 1e-14 {
             return Some(x);
         }
     }
     // 64 steps are far more than any non-singular input needs; take the result if it is orthogonal.
-    let xtx_err = (0..3)
-        .flat_map(|i| (0..3).map(move |j| (i, j)))
-        .map(|(i, j)| (dot3(x[i], x[j]) - if i == j { 1.0 } else { 0.0 }).abs())
-        .fold(0.0, f64::max);
+    let xtx_err = (x.transpose() * x - DMat3::IDENTITY)
+        .to_cols_array()
+        .into_iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
     (xtx_err < 1e-9).then_some(x)
 }
 
-/// A unit quaternion from a rotation matrix, by the largest of the four diagonal combinations
-/// (Shepperd), so it stays accurate near 180 degrees; `w >= 0`.
-fn quat_from_rotation(r: &M3) -> Quat {
-    // r[j][i] is row i, column j.
-    let e = |i: usize, j: usize| r[j][i];
-    let (m00, m11, m22) = (e(0, 0), e(1, 1), e(2, 2));
-    let trace = m00 + m11 + m22;
-    let q = if trace > m00.max(m11).max(m22) {
-        let s = 2.0 * (1.0 + trace).sqrt();
-        [
-            (e(2, 1) - e(1, 2)) / s,
-            (e(0, 2) - e(2, 0)) / s,
-            (e(1, 0) - e(0, 1)) / s,
-            0.25 * s,
-        ]
-    } else if m00 >= m11 && m00 >= m22 {
-        let s = 2.0 * (1.0 + m00 - m11 - m22).sqrt();
-        [
-            0.25 * s,
-            (e(0, 1) + e(1, 0)) / s,
-            (e(0, 2) + e(2, 0)) / s,
-            (e(2, 1) - e(1, 2)) / s,
-        ]
-    } else if m11 >= m22 {
-        let s = 2.0 * (1.0 + m11 - m00 - m22).sqrt();
-        [
-            (e(0, 1) + e(1, 0)) / s,
-            0.25 * s,
-            (e(1, 2) + e(2, 1)) / s,
-            (e(0, 2) - e(2, 0)) / s,
-        ]
-    } else {
-        let s = 2.0 * (1.0 + m22 - m00 - m11).sqrt();
-        [
-            (e(0, 2) + e(2, 0)) / s,
-            (e(1, 2) + e(2, 1)) / s,
-            0.25 * s,
-            (e(1, 0) - e(0, 1)) / s,
-        ]
-    };
-    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-    let sign = if q[3] < 0.0 { -1.0 } else { 1.0 };
-    let [x, y, z, w] = q.map(|c| (sign * c / n) as f32);
-    Quat::from_xyzw(x, y, z, w)
-}
-
-#[inline]
-fn dot3(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-#[inline]
-fn cross3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline]
-fn scale3(a: [f64; 3], s: f64) -> [f64; 3] {
-    a.map(|c| c * s)
-}
-
-#[inline]
-fn det3(a: &M3) -> f64 {
-    dot3(a[0], cross3(a[1], a[2]))
-}
-
 /// `(A^-1)^T`, whose columns are the cross products of `A`'s columns over the determinant.
-fn inverse_transpose(a: &M3) -> Option<M3> {
-    let det = det3(a);
+fn inverse_transpose(a: &DMat3) -> Option<DMat3> {
+    let det = a.determinant();
     if det == 0.0 || !det.is_finite() {
         return None;
     }
     let inv = 1.0 / det;
-    Some([
-        scale3(cross3(a[1], a[2]), inv),
-        scale3(cross3(a[2], a[0]), inv),
-        scale3(cross3(a[0], a[1]), inv),
-    ])
+    Some(DMat3::from_cols(
+        a.y_axis.cross(a.z_axis) * inv,
+        a.z_axis.cross(a.x_axis) * inv,
+        a.x_axis.cross(a.y_axis) * inv,
+    ))
 }
 
-fn sub33(a: &M3, b: &M3) -> M3 {
-    core::array::from_fn(|j| core::array::from_fn(|i| a[j][i] - b[j][i]))
-}
-
-fn frobenius(a: &M3) -> f64 {
-    a.iter().flatten().map(|v| v * v).sum::<f64>().sqrt()
+/// The Frobenius norm.
+fn frobenius(a: &DMat3) -> f64 {
+    a.to_cols_array().iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
 /// `t` when all its parts are finite: the inputs were, so infinity means an f32 overflow.

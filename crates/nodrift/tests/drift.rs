@@ -13,7 +13,7 @@ mod reference;
 use nodrift::Error;
 use nodrift::drift::{FRAMES_PER_SECOND, Params, RATES, RotationSource, Simulator, Strategy};
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
-use nodrift::matrix;
+use nodrift::{drift, matrix};
 use reference::SPECIAL_F32;
 
 /// Frames for the long runs: enough to matter, short enough for a debug build and a browser.
@@ -46,6 +46,25 @@ fn naive_reproduces_the_seed() {
     let ratio = f3 as f64 / f4 as f64;
     assert!((7.0..14.0).contains(&ratio), "{ratio}");
     assert!(naive.scale_error > 1e-3 && naive.scale_error <= naive.max_scale_error);
+    // Within 25 % of the seed's own frames over its first seven rows (past 1e-3 the seed's
+    // error grew faster than ours; see the README).
+    for (i, seed) in drift::SEED_TABLE.iter().enumerate() {
+        assert_eq!(
+            seed.rate,
+            drift::RATES[i],
+            "the seed's table has the simulator's rates"
+        );
+        if i < 7 {
+            let ours = first[i].unwrap() as f64;
+            let ratio = ours / seed.frame as f64;
+            assert!(
+                (0.75..1.25).contains(&ratio),
+                "rate {}: frame {ours} vs the seed's {}",
+                seed.rate,
+                seed.frame
+            );
+        }
+    }
     // The exact frames, as the release example prints them. The same numbers natively and in
     // the browser: the simulator does not depend on the platform's libm or SIMD. (With the
     // column lengths read in f64 and rounded once, as `matrix::scale_of` does.)

@@ -618,3 +618,41 @@ mod properties {
         }
     }
 }
+
+/// One matrix -> quaternion in the crate: `quat::from_mat3` and the rotation of
+/// `Trs::from_mat4` agree for rotation matrices, including near 180 degrees and on the ties of
+/// Shepperd's branches (trace equal to a diagonal entry), to f32 rounding: the f32 matrix is
+/// orthonormal only to rounding, and one normalizes its columns, the other takes the nearest
+/// rotation, before the same Shepperd step.
+#[cfg_attr(not(target_family = "wasm"), test)]
+#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+fn from_mat3_and_trs_from_mat4_agree_on_the_rotation() {
+    let mut cases: Vec<Quat> = (0..200)
+        .map(|i| {
+            let k = i as f32;
+            let axis = Vec3::new((k * 0.37).sin(), (k * 0.73).cos(), (k * 1.31).sin() + 0.1);
+            axis_angle(axis, (k * 0.618).rem_euclid(1.0) * core::f32::consts::TAU)
+        })
+        .collect();
+    cases.extend([
+        Quat::IDENTITY,
+        Quat::from_rotation_x(core::f32::consts::PI),
+        Quat::from_rotation_y(core::f32::consts::PI - 1e-4),
+        Quat::from_rotation_z(core::f32::consts::FRAC_PI_2),
+        Quat::from_xyzw(0.5, 0.5, 0.5, 0.5),
+    ]);
+    for q in cases {
+        let m = Mat3::from_quat(q);
+        let a = nodrift::quat::from_mat3(&m).unwrap();
+        let b = Trs::from_mat4(&Mat4::from_mat3(m)).unwrap().rotation;
+        let angle = nodrift::quat::angle_between(a, b).unwrap();
+        assert!(
+            angle <= 2.5e-7,
+            "{q}: from_mat3 {a} vs Trs::from_mat4 {b}: {angle:e} rad"
+        );
+        assert!(
+            a.w >= 0.0 && b.w >= 0.0,
+            "{q}: both in the hemisphere w >= 0"
+        );
+    }
+}

@@ -347,7 +347,7 @@ impl ConversionsView {
                     let r = ui.add(
                         egui::Slider::new(&mut self.euler[i], -180.0..=180.0)
                             .suffix("°")
-                            .text(format!("{} about {:?}", ["a", "b", "c"][i], axes[i])),
+                            .text(format!("{} about {}", ["a", "b", "c"][i], axes[i].letter())),
                     );
                     f.widgets.mark(&format!("conv:euler-{i}"), r.rect);
                     changed |= r.changed();

@@ -3,7 +3,9 @@
 
 use eframe::egui;
 use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
-use nodrift::drift::{self, Params, RotationSource, Simulator, Strategy};
+use nodrift::drift::{
+    self, Params, RotationSource, SEED_TABLE, Simulator, Strategy, human_duration,
+};
 use nodrift::glam::{Mat4, Vec3};
 
 use crate::app::Frame;
@@ -11,20 +13,6 @@ use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params as HashParams};
 use crate::view3d::{Orbit, caption, viewport};
 use crate::views::{header_row, sci};
-
-/// The seed's own table: rate, frame, time at 60 Hz as printed.
-pub const SEED_TABLE: [(f64, u64, &str); 10] = [
-    (1e-5, 202, "3 s"),
-    (2e-5, 437, "7 s"),
-    (5e-5, 897, "15 s"),
-    (1e-4, 1654, "28 s"),
-    (2e-4, 3511, "58 s"),
-    (5e-4, 8823, "2 min"),
-    (1e-3, 16955, "4 min"),
-    (2e-3, 24605, "7 min"),
-    (5e-3, 52203, "15 min"),
-    (1e-2, 100575, "28 min"),
-];
 
 /// log10 of the plot's floor: errors of exactly 0 are drawn here, labelled "0".
 const FLOOR: f64 = -10.0;
@@ -346,7 +334,7 @@ impl DriftView {
         ui.label(
             egui::RichText::new(format!(
                 "= {} at 60 Hz",
-                fmt_duration(self.frames_simulated() as f64 / drift::FRAMES_PER_SECOND)
+                human_duration(self.frames_simulated() as f64 / drift::FRAMES_PER_SECOND)
             ))
             .small()
             .weak(),
@@ -677,7 +665,7 @@ impl DriftView {
                 if !show_ortho {
                     let seed: PlotPoints<'_> = SEED_TABLE
                         .iter()
-                        .map(|(rate, frame, _)| [(*frame as f64).log10(), rate.log10()])
+                        .map(|row| [(row.frame as f64).log10(), row.rate.log10()])
                         .collect();
                     plot.points(
                         Points::new("seed's table", seed)
@@ -728,16 +716,16 @@ impl DriftView {
                         "Trs / set_rotation_and_scale / quantized",
                     ],
                 );
-                for (i, (rate, seed_frame, seed_time)) in SEED_TABLE.iter().enumerate() {
-                    ui.monospace(format!("{rate:.5}"));
-                    ui.monospace(seed_frame.to_string());
-                    ui.monospace(*seed_time);
+                for (i, seed) in SEED_TABLE.iter().enumerate() {
+                    ui.monospace(format!("{:.5}", seed.rate));
+                    ui.monospace(seed.frame.to_string());
+                    ui.monospace(seed.time);
                     let row = naive[i];
                     ui.monospace(
                         egui::RichText::new(row.frame.map_or("—".to_owned(), |f| f.to_string()))
                             .color(strategy_color(Strategy::Naive)),
                     );
-                    ui.monospace(row.seconds_at_60hz.map_or("—".to_owned(), fmt_duration));
+                    ui.monospace(row.seconds_at_60hz.map_or("—".to_owned(), human_duration));
                     ui.monospace(
                         egui::RichText::new(gs[i].frame.map_or("—".to_owned(), |f| f.to_string()))
                             .color(strategy_color(Strategy::GramSchmidt)),
@@ -826,18 +814,6 @@ pub fn fmt_int(n: u64) -> String {
     out
 }
 
-fn fmt_duration(seconds: f64) -> String {
-    if seconds < 60.0 {
-        format!("{seconds:.0} s")
-    } else if seconds < 3600.0 {
-        format!("{:.0} min", seconds / 60.0)
-    } else if seconds < 86_400.0 {
-        format!("{:.1} h", seconds / 3600.0)
-    } else {
-        format!("{:.1} days", seconds / 86_400.0)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -846,7 +822,6 @@ mod tests {
     fn formats() {
         assert_eq!(fmt_int(1_234_567), "1,234,567");
         assert_eq!(fmt_int(12), "12");
-        assert_eq!(fmt_duration(202.0 / 60.0), "3 s");
         assert_eq!(pow10_label(3.0), "1e3");
         assert_eq!(pow10_label(2.5), "");
     }

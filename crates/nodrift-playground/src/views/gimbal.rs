@@ -45,22 +45,6 @@ impl Default for GimbalView {
     }
 }
 
-fn axis_vec(a: Axis) -> Vec3 {
-    match a {
-        Axis::X => Vec3::X,
-        Axis::Y => Vec3::Y,
-        Axis::Z => Vec3::Z,
-    }
-}
-
-fn axis_name(a: Axis) -> &'static str {
-    match a {
-        Axis::X => "X",
-        Axis::Y => "Y",
-        Axis::Z => "Z",
-    }
-}
-
 fn axis_color(a: Axis) -> [f32; 4] {
     match a {
         Axis::X => [0.9, 0.3, 0.28, 1.0],
@@ -114,7 +98,7 @@ fn rings(order: EulerOrder, [a, b, c]: [f32; 3]) -> [Ring; 3] {
         };
         Ring {
             frame: frames[k],
-            axis_world: rotate(parent, axis_vec(axis)),
+            axis_world: rotate(parent, axis.unit()),
             axis,
             angle: idx[k],
         }
@@ -249,7 +233,7 @@ impl GimbalView {
                 egui::Slider::new(&mut self.angles[i], range)
                     .step_by(0.5)
                     .suffix("°")
-                    .text(format!("{} about {}", angle_letter(i), axis_name(axis))),
+                    .text(format!("{} about {}", angle_letter(i), axis.letter())),
             );
             f.widgets
                 .mark(&format!("gimbal:slider-{}", angle_letter(i)), r.rect);
@@ -280,11 +264,9 @@ impl GimbalView {
         let dist = euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN);
         let locked = euler::is_gimbal_locked(self.order, q);
         let rs = rings(self.order, self.angles.map(rad));
-        let outer_inner = rs[0]
-            .axis_world
-            .dot(rs[2].axis_world)
-            .clamp(-1.0, 1.0)
-            .acos();
+        // atan2 of cross and dot: acos of the dot reads the last 0.02 degrees before lock as 0.
+        let outer_inner =
+            nodrift::quat::vector_angle(rs[0].axis_world, rs[2].axis_world).unwrap_or(f32::NAN);
         let outer_inner = deg(outer_inner.min(core::f32::consts::PI - outer_inner));
         ui.label(format!(
             "distance from lock (middle angle): {:.3}°",
@@ -302,9 +284,9 @@ impl GimbalView {
                 let combo = if o.axis_world.dot(i.axis_world) > 0.0 { "a + c" } else { "a - c" };
                 ui.label(format!(
                     "Ring 1 ({}, angle {}) and ring 3 ({}, angle {}) now turn about the same line. Moving {} or {} does the same thing; only {combo} matters. Three sliders, two degrees of freedom.",
-                    axis_name(o.axis),
+                    o.axis.letter(),
                     angle_letter(o.angle),
-                    axis_name(i.axis),
+                    i.axis.letter(),
                     angle_letter(i.angle),
                     angle_letter(o.angle),
                     angle_letter(i.angle),
@@ -403,7 +385,7 @@ impl GimbalView {
                     1.0
                 };
                 for (k, ring) in rs.iter().enumerate() {
-                    let align = nodrift::interp::from_rotation_arc(Vec3::Z, axis_vec(ring.axis))
+                    let align = nodrift::interp::from_rotation_arc(Vec3::Z, ring.axis.unit())
                         .unwrap_or(Quat::IDENTITY);
                     let model =
                         rot4(ring.frame) * rot4(align) * Mat4::from_scale(Vec3::splat(radii[k]));

@@ -47,6 +47,7 @@ mod slerp;
 mod soa;
 
 pub(crate) use slerp::slerp_one;
+pub(crate) use soa::hamilton;
 
 use glam::Quat;
 

@@ -5,6 +5,8 @@
 //! kernels in [`super`] run it on four elements per step and on a zero-padded copy of the
 //! last one to three, so the tail of a batch gets the same bits as its body.
 
+use core::ops::{Add, Mul, Sub};
+
 use super::lanes::{self, F32x4};
 
 /// Four quaternions, one component per field.
@@ -12,10 +14,15 @@ pub(crate) type Quat4 = [F32x4; 4];
 /// Four 3-vectors, one component per field.
 pub(crate) type Vec4x3 = [F32x4; 3];
 
-/// The Hamilton products `a * b`.
+/// The Hamilton product `a * b` of `[x, y, z, w]` quaternions in f32, in one fixed order: of
+/// four lanes at once (`T = F32x4`) in the kernels, or of single quaternions (`T = f32`), as
+/// the drift simulator's incremental rotation uses it.
 #[inline(always)]
 #[must_use]
-pub(crate) fn hamilton(a: Quat4, b: Quat4) -> Quat4 {
+pub(crate) fn hamilton<T>(a: [T; 4], b: [T; 4]) -> [T; 4]
+where
+    T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T>,
+{
     let [x0, y0, z0, w0] = a;
     let [x1, y1, z1, w1] = b;
     [
