@@ -1,23 +1,53 @@
 // Builds the playground for the web into web/pkg/:
 //   cargo build (wasm32, profile wasm-release, the pinned nightly) -> wasm-bindgen --target web
-//   -> wasm-opt -Oz, and prints the sizes (raw and gzip) against the budget.
+//   -> wasm-opt -Oz -> the .wasm renamed after its content (nodrift_playground_bg.<hash>.wasm,
+//   so the server can let browsers cache it for good), and prints the sizes (raw, gzip, brotli)
+//   against the budget. web/pkg/size.json names that file and its sizes (the page reads it).
+// Then it writes the precompressed siblings the server sends (scripts/serve.mjs): `.br`
+// (brotli, quality 11) and `.gz` (gzip -9) next to the .wasm, the JS glue and web/index.html.
 // Cargo output goes to <target>/playground-web (its flags differ from every other build).
 //
 //   node scripts/build-playground.mjs            release build (what `npm start` serves)
 //   node scripts/build-playground.mjs --check    and fail over the raw budget or the gzip ceiling
 //   node scripts/build-playground.mjs --stable   build with stable Rust instead (bigger)
 //   node scripts/build-playground.mjs --no-opt   skip wasm-opt (faster, bigger)
-import { existsSync, mkdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { createHash } from "node:crypto";
+import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
 import { isAbsolute, join } from "node:path";
 import { pathToFileURL } from "node:url";
-import { gzipSync } from "node:zlib";
+import { brotliCompressSync, constants, gzipSync } from "node:zlib";
 import { fail, playgroundToolchain, root, run } from "./lib.mjs";
 
 export const pkgDir = join(root, "web", "pkg");
+/** What wasm-bindgen writes; the build then renames it after its content (see `servedWasm`). */
 export const wasmName = "nodrift_playground_bg.wasm";
+/** The content-hashed name of a .wasm: nodrift_playground_bg.<16 hex digits>.wasm. */
+export const hashedWasm = /^nodrift_playground_bg\.[0-9a-f]{16}\.wasm$/;
 
-/** The playground's size budget (issue 5), in bytes of the final .wasm (gzip: zlib level 9). */
-export const budget = { raw: 4_000_000, gzip: 1_500_000 };
+/** The path of the .wasm the page loads (named in web/pkg/size.json), or null without a build. */
+export function servedWasm() {
+  const sizeFile = join(pkgDir, "size.json");
+  if (!existsSync(sizeFile)) return null;
+  const { file } = JSON.parse(readFileSync(sizeFile, "utf8"));
+  return typeof file === "string" && hashedWasm.test(file) && existsSync(join(pkgDir, file)) ? join(pkgDir, file) : null;
+}
+
+/** gzip as the server's `.gz` files are made (and as the budget counts): zlib level 9. */
+export const gzip = (bytes) => gzipSync(bytes, { level: 9 });
+/** brotli as the server's `.br` files are made: the highest quality, a 16 MiB window. */
+export const brotli = (bytes) => brotliCompressSync(bytes, {
+  params: {
+    [constants.BROTLI_PARAM_QUALITY]: constants.BROTLI_MAX_QUALITY,
+    [constants.BROTLI_PARAM_LGWIN]: constants.BROTLI_MAX_WINDOW_BITS,
+    [constants.BROTLI_PARAM_SIZE_HINT]: bytes.length,
+  },
+});
+
+/**
+ * The playground's size budget (issue 5), in bytes of the final .wasm (gzip: zlib level 9),
+ * and issue 13's target for a first visit: everything the page loads, brotli, over the wire.
+ */
+export const budget = { raw: 4_000_000, gzip: 1_500_000, firstVisit: 1_400_000 };
 /**
  * What `--check` (and so `npm test`) enforces for gzip until the budget is met: the size
  * measured when this was set (1.532 MB) plus 0.5%, so that growth fails instead of creeping.
@@ -62,11 +92,13 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
   // Up to date: cargo did not relink, and web/pkg holds what the same options made from it.
   const sizeFile = join(pkgDir, "size.json");
   const wasm = join(pkgDir, wasmName);
-  if (existsSync(sizeFile) && existsSync(wasm)) {
+  const served = servedWasm();
+  if (served) {
     const last = JSON.parse(readFileSync(sizeFile, "utf8"));
-    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === opt && last.raw === statSync(wasm).size &&
-      last.toolchain === (stable ? "stable" : playgroundToolchain)) {
+    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === opt && last.raw === statSync(served).size &&
+      last.toolchain === (stable ? "stable" : playgroundToolchain) && last.brotli !== undefined) {
       console.log("\nplayground wasm: up to date (web/pkg/size.json)");
+      precompress();
       return report(last, check);
     }
   }
@@ -92,26 +124,71 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     renameSync(tmp, wasm);
   }
   const bytes = readFileSync(wasm);
+  // Named after its content: a new build is a new URL, so the server may tell browsers to keep
+  // this one forever (`immutable`) and a reload asks for nothing. Older builds' files go.
+  const file = `nodrift_playground_bg.${createHash("sha256").update(bytes).digest("hex").slice(0, 16)}.wasm`;
+  for (const old of readdirSync(pkgDir)) {
+    if (/^nodrift_playground_bg\.[0-9a-f]{16}\.wasm(\.br|\.gz)?$/.test(old)) rmSync(join(pkgDir, old));
+  }
+  renameSync(wasm, join(pkgDir, file));
   const sizes = {
+    file,
     cargo: statSync(built).size,
     cargoMtimeMs: statSync(built).mtimeMs,
     wasmBindgen: afterBindgen,
     raw: bytes.length,
-    gzip: gzipSync(bytes, { level: 9 }).length,
+    gzip: gzip(bytes).length,
+    brotli: brotli(bytes).length,
     wasmOpt: opt,
     toolchain: stable ? "stable" : playgroundToolchain,
   };
   writeFileSync(sizeFile, `${JSON.stringify(sizes, null, 2)}\n`);
+  precompress();
   return report(sizes, check);
 }
 
+/** The files the page loads that the server sends precompressed (size.json is 0.3 kB: plain). */
+export function precompressed() {
+  const wasm = servedWasm();
+  return [join(root, "web", "index.html"), join(pkgDir, "nodrift_playground.js"), ...(wasm ? [wasm] : [])];
+}
+
+/**
+ * Writes `<file>.br` and `<file>.gz` for every file in `precompressed()` whose siblings are
+ * missing or older than it. The server sends a sibling only while it is not older than its
+ * source (scripts/serve.mjs), so an edited web/index.html is never shadowed by a stale one.
+ */
+function precompress() {
+  for (const src of precompressed()) {
+    const { mtimeMs } = statSync(src);
+    let bytes = null;
+    for (const [ext, compress] of [[".br", brotli], [".gz", gzip]]) {
+      const out = src + ext;
+      if (existsSync(out) && statSync(out).mtimeMs >= mtimeMs) continue;
+      bytes ??= readFileSync(src);
+      writeFileSync(`${out}.tmp`, compress(bytes));
+      renameSync(`${out}.tmp`, out);
+    }
+  }
+}
+
 /** Prints the sizes against the budget; with `check`, fails when over it. */
-function report(sizes, check) {
+export function report(sizes, check) {
   const mb = (n) => `${(n / 1e6).toFixed(3)} MB`;
   console.log(
-    `\nplayground wasm: ${mb(sizes.raw)} raw, ${mb(sizes.gzip)} gzip` +
+    `\nplayground wasm: ${mb(sizes.raw)} raw, ${mb(sizes.gzip)} gzip, ${mb(sizes.brotli)} brotli (what is sent)` +
       ` (budget ${mb(budget.raw)} / ${mb(budget.gzip)}; cargo ${mb(sizes.cargo)},` +
       ` after wasm-bindgen ${mb(sizes.wasmBindgen)}, ${sizes.wasmOpt ? "after wasm-opt -Oz" : "no wasm-opt"}, ${sizes.toolchain})`,
+  );
+  // What a first visit downloads: every file the page loads, as the server sends it to a
+  // browser that accepts brotli (tests/e2e/serving.test.mjs measures it in Chromium).
+  const parts = [...precompressed().map((f) => [f, `${f}.br`]), [join(pkgDir, "size.json"), join(pkgDir, "size.json")]]
+    .filter(([, sent]) => existsSync(sent))
+    .map(([f, sent]) => [f.slice(root.length + 1), statSync(sent).size]);
+  const wire = parts.reduce((n, [, b]) => n + b, 0);
+  console.log(
+    `playground first visit over the wire (brotli): ${mb(wire)} (target ${mb(budget.firstVisit)}): ` +
+      parts.map(([f, b]) => `${f} ${b < 1e5 ? `${(b / 1e3).toFixed(1)} kB` : mb(b)}`).join(", "),
   );
   if (sizes.gzip > budget.gzip) {
     console.log(`playground wasm: gzip is over the ${mb(budget.gzip)} budget by ${((sizes.gzip - budget.gzip) / 1e3).toFixed(1)} kB`);
@@ -125,7 +202,7 @@ function report(sizes, check) {
   return sizes;
 }
 
-if (import.meta.url === pathToFileURL(process.argv[1]).href) {
+if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   const args = process.argv.slice(2);
   buildPlayground({ opt: !args.includes("--no-opt"), stable: args.includes("--stable"), check: args.includes("--check") });
 }

@@ -62,7 +62,7 @@ if (wantBrowser && !(existsSync(chromium) && existsSync(chromedriver))) {
   }
 }
 
-// 5. npm dev dependencies (three, gl-matrix, vite, playwright-core, binaryen, typescript).
+// 5. npm dev dependencies (three, gl-matrix, vite, playwright-core, binaryen, typescript, sirv).
 const marker = join(root, "node_modules", ".package-lock.json");
 const lock = join(root, "package-lock.json");
 if (!existsSync(marker) || (existsSync(lock) && statSync(lock).mtimeMs > statSync(marker).mtimeMs)) {

@@ -1,21 +1,28 @@
 // The playground's browser end-to-end tests (part of `npm test`):
-// build the playground (release), serve web/ on a free port, drive the system Chromium with
-// playwright-core through tests/e2e/*.test.mjs, and print "N passed, N failed".
+// build the playground (release), test the static server over HTTP (node --test tests/serve/),
+// serve web/ on a free port, drive the system Chromium with playwright-core through
+// tests/e2e/*.test.mjs, and print "N passed, N failed".
 //
 //   node scripts/test-playground.mjs              build, then test
 //   node scripts/test-playground.mjs --no-build   test what is in web/pkg/
 //   node scripts/test-playground.mjs gimbal       only tests whose name contains "gimbal"
-import { existsSync, readdirSync } from "node:fs";
+import { readdirSync } from "node:fs";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
-import { chromium as chromiumPath, chromiumArgs, fail, root } from "./lib.mjs";
-import { buildPlayground, pkgDir, wasmName } from "./build-playground.mjs";
+import { chromium as chromiumPath, chromiumArgs, fail, root, runCapture } from "./lib.mjs";
+import { buildPlayground, servedWasm } from "./build-playground.mjs";
 import { serve } from "./serve.mjs";
 
 const args = process.argv.slice(2);
 const filter = args.find((a) => !a.startsWith("--"));
 if (!args.includes("--no-build")) buildPlayground({ check: true });
-if (!existsSync(join(pkgDir, wasmName))) fail("web/pkg has no build: run without --no-build");
+if (!servedWasm()) fail("web/pkg has no build: run without --no-build");
+
+// The server itself (brotli/gzip/identity, ETags and 304s, Cache-Control, MIME types, refused
+// paths), and the build's precompressed files; its "ℹ pass N" line counts in npm test's total.
+if (!filter || filter.includes("serv")) {
+  runCapture("node", ["--test", "--test-reporter=spec", join("tests", "serve", "serve.test.mjs")]);
+}
 
 const { chromium } = await import("playwright-core");
 const { server, url } = await serve(join(root, "web"), 0);
