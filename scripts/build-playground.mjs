@@ -158,7 +158,7 @@ export function precompressed() {
  * missing or older than it. The server sends a sibling only while it is not older than its
  * source (scripts/serve.mjs), so an edited web/index.html is never shadowed by a stale one.
  */
-function precompress() {
+export function precompress() {
   for (const src of precompressed()) {
     const { mtimeMs } = statSync(src);
     let bytes = null;

@@ -1,7 +1,8 @@
 // How the playground is served, seen from the browser (run by scripts/test-playground.mjs):
 // a compressed first load whose loading bar never passes 100 %, the bytes a first visit costs,
 // and a reload that does not download the .wasm again.
-import { readFileSync } from "node:fs";
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { pkgDir } from "../../scripts/build-playground.mjs";
 import { serve } from "../../scripts/serve.mjs";
@@ -104,5 +105,40 @@ test("serving: a compressed first load, the bar within 100 %, then a reload with
     assert(again.length >= 3 && again.every(([, status, bytes]) => status === 304 && bytes === 0), `reload: ${JSON.stringify(again)}`);
   } finally {
     server.close();
+  }
+});
+
+test("serving: without a published size (an older build's layout) the bar is indeterminate", async ({ page }) => {
+  // web/ as an older build left it: the .wasm under wasm-bindgen's plain name, a size.json
+  // without the file name (nor a brotli size).
+  const sizes = JSON.parse(readFileSync(join(pkgDir, "size.json"), "utf8"));
+  const tmp = mkdtempSync(join(tmpdir(), "nodrift-web-"));
+  mkdirSync(join(tmp, "pkg"));
+  const web = join(pkgDir, "..");
+  for (const ext of ["", ".br", ".gz"]) {
+    copyFileSync(join(web, `index.html${ext}`), join(tmp, `index.html${ext}`));
+    copyFileSync(join(pkgDir, `nodrift_playground.js${ext}`), join(tmp, "pkg", `nodrift_playground.js${ext}`));
+    copyFileSync(join(pkgDir, `${sizes.file}${ext}`), join(tmp, "pkg", `nodrift_playground_bg.wasm${ext}`));
+  }
+  const { file, brotli, ...old } = sizes;
+  writeFileSync(join(tmp, "pkg", "size.json"), JSON.stringify(old));
+  const { server, url } = await serve(tmp, 0);
+  try {
+    await watchOverlay(page);
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send("Network.enable");
+    await cdp.send("Network.emulateNetworkConditions", {
+      offline: false, latency: 20, downloadThroughput: 1_000_000, uploadThroughput: -1,
+    });
+    await open(page, `${url}#drift`, { timeout: 120_000 });
+    const dl = await page.evaluate(() => window.__nodriftDownload);
+    const seen = await page.evaluate(() => window.__overlaySeen);
+    assert(dl.encoding === "br" && dl.total === 0 && dl.maxShown === 0 && dl.received === sizes.raw, `download ${JSON.stringify(dl)}`);
+    assert(dl.wire === brotli, `the text names ${dl.wire} bytes (Content-Length), the brotli file is ${brotli} (${file})`);
+    assert(seen.texts.some((t) => /unpacked so far/.test(t)), `no progress text: ${JSON.stringify(seen.texts)}`);
+    assert(!seen.texts.some((t) => /%/.test(t)) && seen.widths.every((w) => !w || w === "0px"), `a percentage was shown: ${JSON.stringify(seen)}`);
+  } finally {
+    server.close();
+    rmSync(tmp, { recursive: true, force: true });
   }
 });
