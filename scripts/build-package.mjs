@@ -17,16 +17,14 @@
 //             support SIMD128, so the package ships with it).
 // Honours CARGO_TARGET_DIR (default: target/ in the repository).
 import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from "node:fs";
-import { isAbsolute, join, relative } from "node:path";
-import { fail, root, run } from "./lib.mjs";
+import { join, relative } from "node:path";
+import { cargoTargetDir, fail, root, run, wasmOpt } from "./lib.mjs";
 
 const args = process.argv.slice(2);
 const simd = !args.includes("--no-simd");
 const dist = join(root, "dist");
 const stage0 = "nodrift-package-stage";
-const targetDir = process.env.CARGO_TARGET_DIR
-  ? (isAbsolute(process.env.CARGO_TARGET_DIR) ? process.env.CARGO_TARGET_DIR : join(root, process.env.CARGO_TARGET_DIR))
-  : join(root, "target");
+const targetDir = cargoTargetDir();
 const stage = join(targetDir, stage0);
 const jsSrc = join(root, "crates", "nodrift-wasm", "js");
 const stamp = join(dist, ".build-stamp");
@@ -81,16 +79,8 @@ rmSync(stage, { recursive: true, force: true });
 mkdirSync(stage, { recursive: true });
 run("wasm-bindgen", ["--target", "web", "--out-dir", stage, "--out-name", "nodrift", wasmIn]);
 
-// 3. wasm-opt from the npm binaryen package (current, cross-platform). The features are those
-// Rust 1.95 emits for wasm32-unknown-unknown, plus SIMD.
-const wasmOpt = join(root, "node_modules", ".bin", process.platform === "win32" ? "wasm-opt.cmd" : "wasm-opt");
-if (!existsSync(wasmOpt)) fail("node_modules/.bin/wasm-opt is missing: run `npm run setup` (npm ci)");
-const features = [
-  "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext",
-  "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue",
-  ...(simd ? ["--enable-simd"] : []),
-];
-run(wasmOpt, ["-Oz", ...features, "--strip-debug", "--strip-producers", "--strip-target-features", join(stage, "nodrift_bg.wasm"), "-o", join(stage, "nodrift_bg.opt.wasm")]);
+// 3. wasm-opt (npm binaryen).
+wasmOpt(join(stage, "nodrift_bg.wasm"), join(stage, "nodrift_bg.opt.wasm"), ["-Oz", "--strip-debug", "--strip-producers", "--strip-target-features"], { simd });
 
 // 4. Assemble dist/: the generated glue as it is (private: nothing outside the JS layer
 // imports it), the hand-written JS layer and its hand-written types, and the module.

@@ -13,10 +13,10 @@
 //   node scripts/build-playground.mjs --no-opt   skip wasm-opt (faster, bigger)
 import { createHash } from "node:crypto";
 import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from "node:fs";
-import { isAbsolute, join } from "node:path";
+import { join } from "node:path";
 import { pathToFileURL } from "node:url";
 import { brotliCompressSync, constants, gzipSync } from "node:zlib";
-import { fail, playgroundToolchain, root, run } from "./lib.mjs";
+import { cargoTargetDir, fail, playgroundToolchain, root, run, wasmOpt } from "./lib.mjs";
 
 export const pkgDir = join(root, "web", "pkg");
 /** What wasm-bindgen writes; the build then renames it after its content (see `servedWasm`). */
@@ -60,10 +60,7 @@ export const ceiling = { gzip: 1_539_000 };
  * `stable`: build with the default toolchain, without the nightly size options.
  */
 export function buildPlayground({ opt = true, stable = false, check = false } = {}) {
-  const cargoTarget = process.env.CARGO_TARGET_DIR
-    ? (isAbsolute(process.env.CARGO_TARGET_DIR) ? process.env.CARGO_TARGET_DIR : join(root, process.env.CARGO_TARGET_DIR))
-    : join(root, "target");
-  const targetDir = join(cargoTarget, stable ? "playground-web-stable" : "playground-web");
+  const targetDir = join(cargoTargetDir(), stable ? "playground-web-stable" : "playground-web");
   // WebAssembly SIMD (every current browser has it): egui's glyph rasterizer (vello_cpu, via
   // fearless_simd) otherwise compiles a scalar fallback of every 16-lane operation, which
   // alone was 2.8 MB of the 6.8 MB of code.
@@ -109,17 +106,10 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
   ]);
   const afterBindgen = statSync(wasm).size;
   if (opt) {
-    const wasmOpt = join(root, "node_modules", ".bin", process.platform === "win32" ? "wasm-opt.cmd" : "wasm-opt");
-    if (!existsSync(wasmOpt)) fail("node_modules/.bin/wasm-opt is missing: run `npm install` (binaryen)");
     const tmp = `${wasm}.opt`;
-    run(wasmOpt, [
-      // --low-memory-unused: Rust's stack sits below the data and grows down, so the first
-      // 1 KiB is never addressed; constant addresses then fold into load/store offsets.
-      "-Oz", "--converge", "--low-memory-unused", "--strip-debug", "--strip-producers",
-      "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext",
-      "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue", "--enable-simd",
-      wasm, "-o", tmp,
-    ]);
+    // --low-memory-unused: Rust's stack sits below the data and grows down, so the first
+    // 1 KiB is never addressed; constant addresses then fold into load/store offsets.
+    wasmOpt(wasm, tmp, ["-Oz", "--converge", "--low-memory-unused", "--strip-debug", "--strip-producers"]);
     rmSync(wasm);
     renameSync(tmp, wasm);
   }

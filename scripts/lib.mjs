@@ -3,7 +3,7 @@
 import { spawnSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
 import { homedir } from "node:os";
-import { delimiter, dirname, join } from "node:path";
+import { delimiter, dirname, isAbsolute, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
 export const root = dirname(dirname(fileURLToPath(import.meta.url)));
@@ -67,6 +67,30 @@ export function pinnedWasmBindgen() {
  */
 export const playgroundToolchain = "nightly-2026-05-20";
 
+/** The cargo target directory: `CARGO_TARGET_DIR` (a relative one from the repository), else target/. */
+export function cargoTargetDir() {
+  const dir = process.env.CARGO_TARGET_DIR;
+  if (!dir) return join(root, "target");
+  return isAbsolute(dir) ? dir : join(root, dir);
+}
+
+/** The wasm features Rust 1.95 emits for wasm32-unknown-unknown: what wasm-opt must accept. */
+const WASM_FEATURES = [
+  "--enable-bulk-memory", "--enable-nontrapping-float-to-int", "--enable-sign-ext",
+  "--enable-mutable-globals", "--enable-reference-types", "--enable-multivalue",
+];
+
+/**
+ * Runs wasm-opt from the npm binaryen package (current, cross-platform) on `input` into
+ * `output`: `flags` (optimization, stripping) with the module's features enabled, SIMD128 too
+ * unless `simd` is false.
+ */
+export function wasmOpt(input, output, flags, { simd = true } = {}) {
+  const bin = join(root, "node_modules", ".bin", process.platform === "win32" ? "wasm-opt.cmd" : "wasm-opt");
+  if (!existsSync(bin)) fail("node_modules/.bin/wasm-opt is missing: run `npm run setup` (npm ci)");
+  run(bin, [...flags, ...WASM_FEATURES, ...(simd ? ["--enable-simd"] : []), input, "-o", output]);
+}
+
 export const chromium = process.env.CHROME_BIN ?? "/usr/bin/chromium";
 export const chromedriver = process.env.CHROMEDRIVER ?? "/usr/bin/chromedriver";
 
@@ -114,4 +138,53 @@ export function countPassed(out) {
     sum(/: (\d+) checks passed/g) +
     sum(/e2e: (\d+) passed, 0 failed/g)
   );
+}
+
+/**
+ * `wasm-pack test` of `crate` in headless Chromium, with `rustflags` added to RUSTFLAGS (in a
+ * target folder of its own when they change anything, so that the other builds keep theirs).
+ * Fails unless tests really ran there; returns how many passed.
+ */
+export async function browserTests(crate, { rustflags = "", targetSuffix = "" } = {}) {
+  const env = { ...process.env, WASM_BINDGEN_USE_BROWSER: "1", CHROMEDRIVER: chromedriver };
+  if (rustflags) env.RUSTFLAGS = [process.env.RUSTFLAGS ?? "", rustflags].join(" ").trim();
+  if (targetSuffix) env.CARGO_TARGET_DIR = join(cargoTargetDir(), targetSuffix);
+  const out = await runTee("wasm-pack", [
+    "test", "--headless", "--chrome", "--chromedriver", chromedriver, "--mode", "no-install", crate,
+  ], { env });
+  // Without run_in_browser the runner would pick Node, skip everything and still exit 0.
+  const ran = [...out.matchAll(/test result: ok\. (\d+) passed/g)].reduce((n, m) => n + Number(m[1]), 0);
+  if (ran === 0) fail(`no test ran in the browser for ${crate}`);
+  console.log(`browser: ${ran} tests passed in headless Chromium for ${crate}${rustflags ? ` (${rustflags})` : ""}`);
+  return ran;
+}
+
+/**
+ * Headless Chromium through playwright-core (an npm dependency, imported on first use): runs
+ * `fn({ browser, page, problems, url })` on a fresh browser and page and closes the browser
+ * afterwards, whatever happens. `problems` collects uncaught page errors and console messages
+ * of the types in `console` (default: errors), as strings. With `serve`, that folder is served
+ * on a free port for the call and `url` is its address.
+ *
+ * A fresh browser per call: one browser for many WebGL pages crashed here (software GL), and
+ * one page must not slow or break the next.
+ */
+export async function withChromium(fn, { viewport = { width: 1280, height: 800 }, console: types = ["error"], serve: dir } = {}) {
+  const { chromium: pw } = await import("playwright-core");
+  if (!existsSync(chromium)) fail(`Chromium not found at ${chromium}: run \`npm run setup\` (or set CHROME_BIN)`);
+  const served = dir ? await (await import("./serve.mjs")).serve(dir, 0) : null;
+  const browser = await pw.launch({ executablePath: chromium, args: chromiumArgs });
+  try {
+    const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+    const page = await context.newPage();
+    const problems = [];
+    page.on("console", (m) => {
+      if (types.includes(m.type())) problems.push(`console.${m.type()}: ${m.text()}`);
+    });
+    page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+    return await fn({ browser, page, problems, url: served?.url });
+  } finally {
+    await browser.close().catch(() => {});
+    served?.server.close();
+  }
 }

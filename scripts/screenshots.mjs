@@ -5,12 +5,11 @@
 //   node scripts/screenshots.mjs --no-build  shoot what is in web/pkg/
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import { chromium as chromiumPath, chromiumArgs, root } from "./lib.mjs";
+import { root, withChromium } from "./lib.mjs";
 import { buildPlayground } from "./build-playground.mjs";
 import { serve } from "./serve.mjs";
 
 if (!process.argv.includes("--no-build")) buildPlayground();
-const { chromium } = await import("playwright-core");
 const { server, url } = await serve(join(root, "web"), 0);
 const out = join(root, "docs", "screenshots");
 mkdirSync(out, { recursive: true });
@@ -25,29 +24,26 @@ const shots = [
 ];
 
 for (const s of shots) {
-  // A fresh browser per view, as in the tests: one browser for many WebGL pages crashed here
-  // once (software GL), and one view must not slow the next.
-  const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-  await page.goto(`${url}${s.hash}`);
-  const deadline = Date.now() + 120_000;
-  for (;;) {
-    const h = await page.evaluate(() => window.__nodrift ?? null);
-    if (h && h.frames > 10 && (!s.until || s.until(h))) break;
-    if (Date.now() > deadline) throw new Error(`${s.name}: app did not get ready`);
-    // A view that does not animate repaints on input only: nudge the mouse in a corner.
-    await page.mouse.move(1270 - (Date.now() % 2), 790);
-    await page.waitForTimeout(200);
-  }
-  if (s.pause) {
-    await page.locator("canvas").focus();
-    await page.keyboard.press(s.pause);
-  }
-  await page.mouse.move(1270, 790);
-  await page.waitForTimeout(600);
-  const file = join(out, `${s.name}.png`);
-  await page.screenshot({ path: file, type: "png" });
-  console.log(`wrote ${file}`);
-  await browser.close();
+  await withChromium(async ({ page }) => {
+    await page.goto(`${url}${s.hash}`);
+    const deadline = Date.now() + 120_000;
+    for (;;) {
+      const h = await page.evaluate(() => window.__nodrift ?? null);
+      if (h && h.frames > 10 && (!s.until || s.until(h))) break;
+      if (Date.now() > deadline) throw new Error(`${s.name}: app did not get ready`);
+      // A view that does not animate repaints on input only: nudge the mouse in a corner.
+      await page.mouse.move(1270 - (Date.now() % 2), 790);
+      await page.waitForTimeout(200);
+    }
+    if (s.pause) {
+      await page.locator("canvas").focus();
+      await page.keyboard.press(s.pause);
+    }
+    await page.mouse.move(1270, 790);
+    await page.waitForTimeout(600);
+    const file = join(out, `${s.name}.png`);
+    await page.screenshot({ path: file, type: "png" });
+    console.log(`wrote ${file}`);
+  });
 }
 server.close();

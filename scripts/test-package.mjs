@@ -5,10 +5,9 @@
 //   3. tsc --strict --noEmit of the typed example tests/types/example.ts (uses every export)
 //   4. npm pack, and the packed package installed into tests/vite-app: `vite build`
 //   5. the plain page (tests/browser) and the Vite build, loaded in headless Chromium
-import { existsSync, mkdirSync, readdirSync, rmSync } from "node:fs";
+import { mkdirSync, readdirSync, rmSync } from "node:fs";
 import { join } from "node:path";
-import { serve } from "./serve.mjs";
-import { chromium, chromiumArgs, fail, root, run, runCapture } from "./lib.mjs";
+import { fail, root, run, runCapture, withChromium } from "./lib.mjs";
 
 const started = Date.now();
 const step = (what) => console.log(`\n== test-package: ${what}`);
@@ -52,40 +51,23 @@ const assets = readdirSync(join(root, "tests", "vite-app", "dist", "assets"));
 if (!assets.some((f) => f.endsWith(".wasm"))) fail(`vite build emitted no .wasm asset: ${assets.join(", ")}`);
 
 step("the plain page and the Vite build in headless Chromium");
-{
-  const { chromium: pw } = await import("playwright-core");
-  if (!existsSync(chromium)) fail(`Chromium not found at ${chromium}: run \`npm run setup\``);
-  const browser = await pw.launch({ executablePath: chromium, args: chromiumArgs });
-  try {
-    for (const [name, dir, path] of [
-      ["plain page", root, "/tests/browser/index.html"],
-      ["Vite build", join(root, "tests", "vite-app", "dist"), "/index.html"],
-    ]) {
-      const { server, url } = await serve(dir);
-      try {
-        const page = await browser.newPage();
-        const problems = [];
-        page.on("console", (m) => m.type() === "error" || m.type() === "warning" ? problems.push(`${m.type()}: ${m.text()}`) : 0);
-        page.on("pageerror", (e) => problems.push(`pageerror: ${e.message}`));
-        const wasmTypes = [];
-        page.on("response", (r) => r.url().endsWith(".wasm") && wasmTypes.push(r.headers()["content-type"]));
-        await page.goto(new URL(path, url).href);
-        await page.waitForFunction(() => window.__result || window.__error, null, { timeout: 30000 });
-        const { result, error } = await page.evaluate(() => ({ result: window.__result, error: window.__error }));
-        await page.close();
-        if (error) fail(`${name}: ${error}`);
-        const failed = Object.entries(result).filter(([, ok]) => ok !== true).map(([k]) => k);
-        if (failed.length) fail(`${name}: checks failed: ${failed.join(", ")} (${JSON.stringify(result)})`);
-        if (problems.length) fail(`${name}: console errors or warnings:\n${problems.join("\n")}`);
-        if (wasmTypes.length !== 1 || wasmTypes[0] !== "application/wasm") fail(`${name}: the .wasm was fetched ${wasmTypes.length} times (${wasmTypes})`);
-        console.log(`test-package: ${name}: ${Object.keys(result).length} checks passed in Chromium`);
-      } finally {
-        server.close();
-      }
-    }
-  } finally {
-    await browser.close();
-  }
+for (const [name, dir, path] of [
+  ["plain page", root, "/tests/browser/index.html"],
+  ["Vite build", join(root, "tests", "vite-app", "dist"), "/index.html"],
+]) {
+  await withChromium(async ({ page, problems, url }) => {
+    const wasmTypes = [];
+    page.on("response", (r) => r.url().endsWith(".wasm") && wasmTypes.push(r.headers()["content-type"]));
+    await page.goto(new URL(path, url).href);
+    await page.waitForFunction(() => window.__result || window.__error, null, { timeout: 30000 });
+    const { result, error } = await page.evaluate(() => ({ result: window.__result, error: window.__error }));
+    if (error) fail(`${name}: ${error}`);
+    const failed = Object.entries(result).filter(([, ok]) => ok !== true).map(([k]) => k);
+    if (failed.length) fail(`${name}: checks failed: ${failed.join(", ")} (${JSON.stringify(result)})`);
+    if (problems.length) fail(`${name}: console errors or warnings:\n${problems.join("\n")}`);
+    if (wasmTypes.length !== 1 || wasmTypes[0] !== "application/wasm") fail(`${name}: the .wasm was fetched ${wasmTypes.length} times (${wasmTypes})`);
+    console.log(`test-package: ${name}: ${Object.keys(result).length} checks passed in Chromium`);
+  }, { console: ["error", "warning"], serve: dir });
 }
 
 console.log(`\ntest-package: all passed in ${((Date.now() - started) / 1000).toFixed(0)} s`);

@@ -9,7 +9,7 @@
 import { readdirSync } from "node:fs";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
-import { chromium as chromiumPath, chromiumArgs, fail, root, runCapture } from "./lib.mjs";
+import { fail, root, runCapture, withChromium } from "./lib.mjs";
 import { buildPlayground, servedWasm } from "./build-playground.mjs";
 import { serve } from "./serve.mjs";
 
@@ -24,7 +24,6 @@ if (!filter || filter.includes("serv")) {
   runCapture("node", ["--test", "--test-reporter=spec", join("tests", "serve", "serve.test.mjs")]);
 }
 
-const { chromium } = await import("playwright-core");
 const { server, url } = await serve(join(root, "web"), 0);
 
 const dir = join(root, "tests", "e2e");
@@ -39,30 +38,21 @@ let failed = 0;
 const failures = [];
 for (const t of tests) {
   if (filter && !t.name.includes(filter)) continue;
-  // A browser per test: with one browser for all, it crashed partway here (software GL, many
-  // WebGL contexts); this way a crash or a stuck page cannot take the next tests with it.
-  const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
-  const context = await browser.newContext({ viewport: { width: 1400, height: 900 }, deviceScaleFactor: 1 });
-  const page = await context.newPage();
-  const errors = [];
-  page.on("console", (msg) => {
-    if (msg.type() === "error") errors.push(`console.error: ${msg.text()}`);
-  });
-  page.on("pageerror", (err) => errors.push(`page error: ${err.message}`));
+  // A browser per test (see withChromium): a crash or a stuck page cannot take the next with it.
   const started = Date.now();
   try {
-    await t.fn({ page, url, browser });
-    const panic = await page.evaluate(() => (typeof window.__nodriftPanic === "function" ? window.__nodriftPanic() : null));
-    if (panic) throw new Error(`panic: ${panic}`);
-    if (errors.length) throw new Error(`errors in the page:\n    ${errors.join("\n    ")}`);
+    await withChromium(async ({ page, browser, problems }) => {
+      await t.fn({ page, url, browser });
+      const panic = await page.evaluate(() => (typeof window.__nodriftPanic === "function" ? window.__nodriftPanic() : null));
+      if (panic) throw new Error(`panic: ${panic}`);
+      if (problems.length) throw new Error(`errors in the page:\n    ${problems.join("\n    ")}`);
+    }, { viewport: { width: 1400, height: 900 } });
     passed++;
     console.log(`  ok    ${t.name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
   } catch (e) {
     failed++;
     failures.push(t.name);
     console.log(`  FAIL  ${t.name}\n        ${String(e?.message ?? e).split("\n").join("\n        ")}`);
-  } finally {
-    await browser.close().catch(() => {});
   }
 }
 server.close();

@@ -1,7 +1,7 @@
 //! How numbers and errors cross the boundary.
 //!
 //! Values never live in wasm memory: JS passes the numbers as arguments (or, for matrices,
-//! writes them into [`IN`]), the function writes its results into [`OUT`], and JS reads them
+//! writes them into `IN`), the function writes its results into `OUT`, and JS reads them
 //! back from a `Float64Array` over it. Fallible functions return a status, 0 for success; on
 //! failure the error is kept for [`error_message`] and [`error_code`], which JS calls only then.
 //! So an operation is one call, allocates nothing, and holds no borrow while JS code runs.
@@ -24,14 +24,14 @@ thread_local! {
     static LAST_ERROR: RefCell<Option<nodrift::Error>> = const { RefCell::new(None) };
 }
 
-/// The address of the result area (`Float64Array`, [`IO_LEN`] numbers).
+/// The address of the result area (`Float64Array`, `IO_LEN` numbers).
 #[wasm_bindgen]
 #[must_use]
 pub fn io_out_ptr() -> usize {
     OUT.with(|c| c.as_ptr() as usize)
 }
 
-/// The address of the operand area (`Float32Array`, [`IO_LEN`] numbers).
+/// The address of the operand area (`Float32Array`, `IO_LEN` numbers).
 #[wasm_bindgen]
 #[must_use]
 pub fn io_in_ptr() -> usize {

@@ -12,7 +12,7 @@
 //! - results out, in the output area of [`io`], which JS reads as a `Float64Array`;
 //! - a status: 0 for success; otherwise the core's [`nodrift::Error`] is kept, and JS asks for
 //!   its message and code ([`io::error_message`], [`io::error_code`]) and throws;
-//! - objects that own memory are behind handles ([`slab`]), never raw pointers.
+//! - objects that own memory are behind handles (module `slab`), never raw pointers.
 //!
 //! There is no math here: each export validates nothing JS could not get wrong by accident
 //! (it rechecks finiteness, indices and handles, so that no input can panic), calls the core,

@@ -200,8 +200,7 @@ mod tests {
         }
     }
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn every_variant_has_a_distinct_stable_code() {
         let all = one_of_each();
         let indices: Vec<usize> = all.iter().map(variant_index).collect();
@@ -232,8 +231,7 @@ mod tests {
         }
     }
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn out_of_memory_says_how_much() {
         assert_eq!(
             Error::OutOfMemory { bytes: 1_048_576 }.to_string(),

@@ -429,8 +429,7 @@ pub fn is_gimbal_locked(order: EulerOrder, q: Quat) -> bool {
 mod tests {
     use super::*;
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn parses_all_orders_and_prints_them_back() {
         for order in EulerOrder::ALL {
             let text = order.to_string();

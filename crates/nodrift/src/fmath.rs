@@ -136,8 +136,7 @@ mod tests {
         (got - exact).abs() / ulp
     }
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn sin_cos_match_the_standard_library_to_a_few_ulps() {
         let mut worst: f64 = 0.0;
         let mut x = -1000.0_f64;
@@ -154,8 +153,7 @@ mod tests {
         assert!(sin_cos(f64::NAN).0.is_nan());
     }
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn atan2_matches_the_standard_library_to_a_few_ulps() {
         let mut worst: f64 = 0.0;
         for i in -200..=200 {

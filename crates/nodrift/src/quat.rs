@@ -496,8 +496,7 @@ pub(crate) fn unit(q: Quat, arg: &'static str) -> Result<Quat> {
 mod tests {
     use super::*;
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn dot_and_length_are_f64_and_finite_for_huge_and_tiny_inputs() {
         let (a, b) = (
             Quat::from_xyzw(0.1, 0.2, 0.3, 0.9),
@@ -532,8 +531,7 @@ mod tests {
         assert!(length(Quat::NAN).is_nan() && dot(Quat::NAN, a).is_nan());
     }
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn hamilton_is_raw_and_mul_is_renormalized() {
         let (a, b) = (
             Quat::from_xyzw(0.2, 0.4, 0.4, 0.8),

@@ -14,8 +14,7 @@ use reference::{
     Rng, euler_cases, euler_matrix, mat3_of, matrix_angle, quat_angle, quat_matrix, slerp_matrix,
 };
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn from_euler_matches_the_matrix_product_in_all_24_orders() {
     let mut rng = Rng::new(1);
     for order in EulerOrder::ALL {
@@ -37,8 +36,7 @@ fn from_euler_matches_the_matrix_product_in_all_24_orders() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn euler_round_trip_within_1e_6_rad_in_all_orders_and_at_gimbal_lock() {
     let mut rng = Rng::new(2);
     let mut worst = 0.0f64;
@@ -72,8 +70,7 @@ fn euler_round_trip_within_1e_6_rad_in_all_orders_and_at_gimbal_lock() {
     assert!(worst > 0.0, "the measurement measured nothing");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn euler_angles_lie_in_their_documented_ranges() {
     use std::f32::consts::{FRAC_PI_2, PI};
     let mut rng = Rng::new(3);
@@ -93,8 +90,7 @@ fn euler_angles_lie_in_their_documented_ranges() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn gimbal_lock_is_reported_within_the_threshold_only() {
     use std::f32::consts::FRAC_PI_2;
     let zyx: EulerOrder = "ZYX".parse().expect("order");
@@ -114,8 +110,7 @@ fn gimbal_lock_is_reported_within_the_threshold_only() {
     ));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn angle_between_within_1e_6_relative_down_to_1e_6_rad() {
     let mut rng = Rng::new(4);
     for exp10 in [-6.0, -5.0, -4.0, -3.0, -2.0, -1.0, 0.0, 0.49] {
@@ -141,8 +136,7 @@ fn angle_between_within_1e_6_relative_down_to_1e_6_rad() {
     assert_eq!(quat::angle_between(Quat::IDENTITY, Quat::IDENTITY), Ok(0.0));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn matrix_quat_matrix_within_2e_6_including_near_180_degrees() {
     use std::f64::consts::PI;
     let mut rng = Rng::new(5);
@@ -193,8 +187,7 @@ fn matrix_quat_matrix_within_2e_6_including_near_180_degrees() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn slerp_within_1e_6_rad_for_nearly_identical_and_nearly_opposite_inputs() {
     let mut rng = Rng::new(6);
     let deltas = [
@@ -228,8 +221,7 @@ fn slerp_within_1e_6_rad_for_nearly_identical_and_nearly_opposite_inputs() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn a_million_chained_compositions_stay_unit() {
     let step = quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 0.01).expect("axis");
     let (mut q, mut raw) = (Quat::IDENTITY, Quat::IDENTITY);
@@ -246,8 +238,7 @@ fn a_million_chained_compositions_stay_unit() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn squad_is_continuous_even_for_keys_far_apart() {
     let zyx: EulerOrder = "ZYX".parse().expect("order");
     let deg = |a: f32, b: f32, c: f32| {
@@ -292,8 +283,7 @@ fn squad_is_continuous_even_for_keys_far_apart() {
 /// The batch conversions work in f32 SIMD lanes: their round trip (the Euler angles of a
 /// batch of quaternions, against the reference matrix of those angles) holds the same
 /// 1e-6 rad, also within 1e-4 rad of gimbal lock, and so does Euler -> quaternion.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn batch_euler_conversions_within_1e_6_rad_in_all_orders_and_at_gimbal_lock() {
     let mut rng = Rng::new(3);
     let (mut worst_to, mut worst_from) = (0.0f64, 0.0f64);

@@ -46,8 +46,7 @@ fn flat<const N: usize>(items: impl IntoIterator<Item = [f32; N]>) -> Vec<f32> {
     items.into_iter().flatten().collect()
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn compose_trs_matches_glam_per_element() {
     let mut rng = Rng(7);
     let n = 37;
@@ -68,8 +67,7 @@ fn compose_trs_matches_glam_per_element() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn quat_kernels_match_per_element() {
     let mut rng = Rng(11);
     let n = 50;
@@ -142,8 +140,7 @@ fn quat_kernels_match_per_element() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn a_million_chained_mul_quats_stay_unit() {
     let d = quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0), 0.01)
         .unwrap()
@@ -169,8 +166,7 @@ fn a_million_chained_mul_quats_stay_unit() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn mul_quats_leaves_zero_and_non_finite_products_as_they_are() {
     // Products: zero; tiny, with |p|² = 8e-47 underflowing to 0 in f32; infinite (9e76).
     let a = [
@@ -190,8 +186,7 @@ fn mul_quats_leaves_zero_and_non_finite_products_as_they_are() {
     assert!(out.iter().all(|v| !v.is_nan()), "{out:?}");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn kernel_count_gives_exactly_the_kernels_errors() {
     /// Runs `kernel` on zero-filled slices of these lengths.
     fn run(kernel: Kernel, lens: &[usize]) -> nodrift::Result<()> {
@@ -271,8 +266,7 @@ fn kernel_count_gives_exactly_the_kernels_errors() {
     assert_eq!(Kernel::ToEuler.strides(), [4, 3]);
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn batch_slerp_is_within_1e_6_rad_of_the_f64_slerp_everywhere() {
     let mut rng = Rng(17);
     let mut worst = 0.0f32;
@@ -322,8 +316,7 @@ fn batch_slerp_is_within_1e_6_rad_of_the_f64_slerp_everywhere() {
     assert_eq!(e, Error::ZeroLength { arg: "a" });
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn mat4_kernels_match_glam() {
     let mut rng = Rng(5);
     let n = 9;
@@ -379,8 +372,7 @@ fn mat4_kernels_match_glam() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn euler_kernels_match_per_element_for_all_orders() {
     let mut rng = Rng(3);
     let n = 12;
@@ -419,8 +411,7 @@ fn euler_kernels_match_per_element_for_all_orders() {
 /// The batch Euler conversion's documented accuracy, over all orders and the whole range of
 /// angles its reduction takes (`|angle| <= 16384`), against the f64 conversion; beyond that
 /// and for non-finite angles it is the per-element conversion exactly.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn from_euler_batch_accuracy() {
     let mut rng = Rng(29);
     let mut worst = 0.0f32;
@@ -460,8 +451,7 @@ fn from_euler_batch_accuracy() {
     assert!(worst <= 2.5e-7, "worst component error {worst:e}");
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn wrong_lengths_are_errors_naming_the_argument_and_leave_out_untouched() {
     let q2 = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
     let mut out = [7.0; 32];
@@ -540,8 +530,7 @@ fn wrong_lengths_are_errors_naming_the_argument_and_leave_out_untouched() {
     batch::hamilton_quats(&[], &[], &mut []).unwrap();
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn check_values_gives_exactly_the_kernels_error_without_computing() {
     // Quaternions from a small set of hostile components, in every position, so zero, tiny,
     // huge, NaN and infinite elements land at every index of four-lane blocks and the tail.

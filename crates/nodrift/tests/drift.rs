@@ -29,8 +29,7 @@ fn run(params: Params, frames: u64) -> Simulator {
     sim
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn naive_reproduces_the_seed() {
     let sim = run(Params::default(), 40_000);
     let naive = sim.result(Strategy::Naive);
@@ -72,8 +71,7 @@ fn naive_reproduces_the_seed() {
     assert_eq!(first[..7], golden);
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn the_fixes_keep_the_scale_exactly() {
     for params in [
         Params::default(),
@@ -121,8 +119,7 @@ fn the_fixes_keep_the_scale_exactly() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn gram_schmidt_fixes_orthogonality_not_scale() {
     let params = Params::default();
     let frames = 100_000;
@@ -156,8 +153,7 @@ fn gram_schmidt_fixes_orthogonality_not_scale() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn f32_quaternions_make_the_drift_linear() {
     let f32_made = run(Params::default(), 30_000);
     let f64_made = run(
@@ -178,8 +174,7 @@ fn f32_quaternions_make_the_drift_linear() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn deterministic_and_incremental() {
     let params = Params {
         scale: Vec3::new(1.3, 0.7, 2.1),
@@ -195,8 +190,7 @@ fn deterministic_and_incremental() {
     assert_eq!(whole.params(), &params);
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn table_and_series_are_consistent() {
     let sim = run(Params::default(), 50_000);
     for (r, s) in sim.strategy_results().iter().zip(Strategy::ALL) {
@@ -237,8 +231,7 @@ fn table_and_series_are_consistent() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn exaggeration_speeds_up_the_drift() {
     let normal = run(Params::default(), 2_000);
     let coarse = run(
@@ -269,8 +262,7 @@ fn exaggeration_speeds_up_the_drift() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn bad_params_are_errors() {
     let p = Params::default();
     let err = |p: Params| Simulator::new(p).err();
@@ -351,8 +343,7 @@ fn bad_params_are_errors() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn strategy_names() {
     let names: Vec<&str> = Strategy::ALL.iter().map(|s| s.name()).collect();
     assert_eq!(
@@ -378,8 +369,7 @@ fn strategy_names() {
     ));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn source_names() {
     let names: Vec<&str> = RotationSource::ALL.iter().map(|s| s.name()).collect();
     assert_eq!(names, ["fresh", "fresh_f64", "incremental"]);
@@ -399,8 +389,7 @@ fn source_names() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn a_denormal_axis_is_a_direction_too() {
     // 1e-45 squares to 0 in f32: normalized in f32 it was NaN. Its direction is +X.
     for source in RotationSource::ALL {
@@ -426,8 +415,7 @@ fn a_denormal_axis_is_a_direction_too() {
 
 // --- the strategies on a single matrix ---
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn strategies_write_only_the_3x3() {
     let q = Quat::from_axis_angle(Vec3::new(1.0, 2.0, 3.0).normalize(), 0.9);
     let start = Mat4::from_scale_rotation_translation(
@@ -453,8 +441,7 @@ fn strategies_write_only_the_3x3() {
     assert_eq!(matrix::scale_of(&want).round(), Vec3::new(2.0, 3.0, 4.0));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn naive_drifts_and_quantized_does_not() {
     let axis = Vec3::new(1.0, 2.0, 3.0).normalize();
     let s0 = Vec3::splat(1.75);
@@ -474,8 +461,7 @@ fn naive_drifts_and_quantized_does_not() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn quantize_scale_snaps_and_never_collapses() {
     assert_eq!(
         matrix::quantize_scale(Vec3::new(1.7001, 1e-9, -2.1), 0.25),
@@ -496,8 +482,7 @@ fn quantize_scale_snaps_and_never_collapses() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn gram_schmidt_orthonormalizes_and_keeps_lengths() {
     let mut m = Mat4::from_cols(
         Vec4::new(2.0, 0.1, -0.1, 0.0),
@@ -548,8 +533,7 @@ fn gram_schmidt_orthonormalizes_and_keeps_lengths() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn orthogonality_error_measures_the_worst_pair() {
     assert_eq!(matrix::orthogonality_error(&Mat4::IDENTITY), 0.0);
     let m = Mat4::from_cols(Vec4::X, Vec4::Y, Vec4::new(0.0, 0.5, 0.5, 0.0), Vec4::W);
@@ -560,8 +544,7 @@ fn orthogonality_error_measures_the_worst_pair() {
     assert!(matrix::orthogonality_error(&nan).is_nan());
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn strategies_never_panic() {
     for &a in &SPECIAL_F32 {
         for &b in &SPECIAL_F32 {
@@ -597,8 +580,7 @@ fn strategies_never_panic() {
     assert_eq!(sim.frames_done(), 1000);
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn naive_reads_huge_columns_without_overflow() {
     // The squares of 3e38 overflow f32; the column lengths are taken in f64.
     let mut m = Mat4::from_cols(

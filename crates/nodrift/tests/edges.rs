@@ -28,8 +28,7 @@ fn finite_or_err<T>(r: &nodrift::Result<T>, finite: impl Fn(&T) -> bool) -> bool
     r.as_ref().map_or(true, finite)
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn no_function_panics_or_returns_non_finite_values_on_special_inputs() {
     let fq = |q: &Quat| q.is_finite();
     let v = Vec3::new(0.3, 0.4, 0.5);
@@ -85,8 +84,7 @@ fn no_function_panics_or_returns_non_finite_values_on_special_inputs() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn errors_name_what_is_wrong() {
     let nan = Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0);
     assert_eq!(quat::normalize(nan), Err(Error::NonFinite { arg: "q" }));
@@ -142,8 +140,7 @@ fn errors_name_what_is_wrong() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn denormal_and_huge_quaternions_are_rotations_too() {
     let tiny = Quat::from_xyzw(0.0, 1e-40, 0.0, 1e-40);
     let huge = Quat::from_xyzw(0.0, 3e38, 0.0, 3e38);
@@ -155,8 +152,7 @@ fn denormal_and_huge_quaternions_are_rotations_too() {
     assert!(quat::mul(huge, huge).expect("valid").is_finite());
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn seed_equations_in_their_correct_form() {
     // Eq. 5: yaw about z, then pitch about y, then roll about x is intrinsic ZYX.
     let (yaw, pitch, roll) = (0.4f32, -0.3f32, 1.1f32);

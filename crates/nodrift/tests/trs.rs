@@ -91,8 +91,7 @@ fn axis_angle(axis: Vec3, a: f32) -> Quat {
     Quat::from_axis_angle(axis.normalize(), a)
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn compose_and_transform_agree_with_glam() {
     let t = Trs::new(
         Vec3::new(1.0, -2.0, 3.0),
@@ -115,8 +114,7 @@ fn compose_and_transform_agree_with_glam() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn set_rotation_keeps_scale_bit_exact() {
     let scale = Vec3::new(1.3, 0.7, 2.1);
     let mut t = Trs::new(Vec3::ONE, Quat::IDENTITY, scale);
@@ -129,8 +127,7 @@ fn set_rotation_keeps_scale_bit_exact() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn decompose_edge_cases_round_trip() {
     let rotations = [
         Quat::IDENTITY,
@@ -162,8 +159,7 @@ fn decompose_edge_cases_round_trip() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn gl_matrix_failure_is_fixed() {
     // gl-matrix recomposes scale (-1, 1, 1) with an error of about 1.0 (ANCHORS.md).
     let m = Mat4::from_scale_rotation_translation(
@@ -187,8 +183,7 @@ fn gl_matrix_failure_is_fixed() {
     assert!(d.to_mat4().abs_diff_eq(m, 1e-6));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn decompose_errors_are_specific() {
     let mut nan = Mat4::IDENTITY;
     nan.y_axis.z = f32::NAN;
@@ -239,8 +234,7 @@ fn decompose_errors_are_specific() {
     assert!(Trs::from_mat4_with_tolerance(&Mat4::IDENTITY, f32::NAN).is_err());
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn polar_finds_the_rotation_of_a_stretch() {
     // A = R0 * P with P symmetric positive definite: the polar rotation is exactly R0.
     let r0 = axis_angle(Vec3::new(0.2, -1.0, 0.5), 2.0);
@@ -296,8 +290,7 @@ fn polar_finds_the_rotation_of_a_stretch() {
     assert!(polar.trs().to_mat4().abs_diff_eq(trs.to_mat4(), 1e-5));
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn inverse_matrix_is_the_inverse() {
     for s in [
         Vec3::ONE,
@@ -323,8 +316,7 @@ fn inverse_matrix_is_the_inverse() {
     assert!(!zero.inverse_matrix().is_finite());
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn try_inverse_matrix_is_inverse_matrix_or_an_error() {
     let r = axis_angle(Vec3::new(3.0, -1.0, 2.0), 2.2);
     for s in [
@@ -376,8 +368,7 @@ fn try_inverse_matrix_is_inverse_matrix_or_an_error() {
     assert_eq!(nan.try_inverse_matrix(), out_of_range);
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn inverse_only_when_it_is_a_trs() {
     let r = axis_angle(Vec3::new(1.0, 2.0, 3.0), 1.1);
     // Uniform scale: exact closed form.
@@ -430,8 +421,7 @@ fn inverse_only_when_it_is_a_trs() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn products_are_honest_about_shear() {
     let parent_uniform = Trs::new(
         Vec3::new(1.0, 0.0, 0.0),
@@ -490,8 +480,7 @@ fn products_are_honest_about_shear() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn lerp_interpolates_each_part() {
     let a = Trs::new(Vec3::ZERO, Quat::IDENTITY, Vec3::ONE);
     let b = Trs::new(
@@ -511,8 +500,7 @@ fn lerp_interpolates_each_part() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn nothing_panics_on_hostile_floats() {
     for &a in &SPECIAL_F32 {
         for &b in &SPECIAL_F32 {
@@ -624,8 +612,7 @@ mod properties {
 /// Shepperd's branches (trace equal to a diagonal entry), to f32 rounding: the f32 matrix is
 /// orthonormal only to rounding, and one normalizes its columns, the other takes the nearest
 /// rotation, before the same Shepperd step.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn from_mat3_and_trs_from_mat4_agree_on_the_rotation() {
     let mut cases: Vec<Quat> = (0..200)
         .map(|i| {

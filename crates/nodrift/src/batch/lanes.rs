@@ -469,8 +469,7 @@ pub(crate) fn store3(c: [F32x4; 3], out: &mut [f32; 12]) {
 mod tests {
     use super::*;
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn layouts_round_trip() {
         let a: [f32; 16] = core::array::from_fn(|i| i as f32);
         let c = load4(&a);
@@ -489,8 +488,7 @@ mod tests {
         assert_eq!(back, p);
     }
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn lanes_follow_ieee_and_the_documented_nan_rules() {
         let a = F32x4::new(1.0, -2.0, f32::NAN, 4.0);
         let b = F32x4::splat(2.0);
