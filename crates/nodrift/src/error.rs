@@ -61,6 +61,18 @@ pub enum Error {
         /// How many bytes were requested.
         bytes: usize,
     },
+    /// A node id that is not a node of the [`crate::tree::TransformTree`]: never added, or removed.
+    UnknownNode {
+        /// The argument.
+        arg: &'static str,
+        /// The id given.
+        id: u32,
+    },
+    /// A [`crate::tree::TransformTree`] that already holds as many nodes as it has room for.
+    TreeFull {
+        /// Its capacity.
+        capacity: usize,
+    },
 }
 
 impl Error {
@@ -88,6 +100,8 @@ impl Error {
             Self::OutOfRange { .. } => "OUT_OF_RANGE",
             Self::WrongLength { .. } => "WRONG_LENGTH",
             Self::OutOfMemory { .. } => "OUT_OF_MEMORY",
+            Self::UnknownNode { .. } => "UNKNOWN_NODE",
+            Self::TreeFull { .. } => "TREE_FULL",
         }
     }
 
@@ -139,6 +153,14 @@ impl Error {
             Self::OutOfMemory { bytes } => {
                 write!(out, "out of memory: could not allocate {bytes} bytes")
             }
+            Self::UnknownNode { arg, id } => write!(
+                out,
+                "`{arg}` {id} is not a node of this tree (never added, or removed)"
+            ),
+            Self::TreeFull { capacity } => write!(
+                out,
+                "the tree is full: it has room for {capacity} nodes; make a larger one"
+            ),
         }
     }
 }
@@ -180,6 +202,8 @@ mod tests {
                 given: 1,
             },
             Error::OutOfMemory { bytes: 1 << 20 },
+            Error::UnknownNode { arg: "a", id: 3 },
+            Error::TreeFull { capacity: 4 },
         ]
     }
 
@@ -197,6 +221,8 @@ mod tests {
             Error::OutOfRange { .. } => 7,
             Error::WrongLength { .. } => 8,
             Error::OutOfMemory { .. } => 9,
+            Error::UnknownNode { .. } => 10,
+            Error::TreeFull { .. } => 11,
         }
     }
 
@@ -205,7 +231,7 @@ mod tests {
     fn every_variant_has_a_distinct_stable_code() {
         let all = one_of_each();
         let indices: Vec<usize> = all.iter().map(variant_index).collect();
-        assert_eq!(indices, (0..=9).collect::<Vec<_>>(), "one of each variant");
+        assert_eq!(indices, (0..=11).collect::<Vec<_>>(), "one of each variant");
         let codes: Vec<&str> = all.iter().map(Error::code).collect();
         // Published: the JS bindings and their users match on these strings.
         assert_eq!(
@@ -221,6 +247,8 @@ mod tests {
                 "OUT_OF_RANGE",
                 "WRONG_LENGTH",
                 "OUT_OF_MEMORY",
+                "UNKNOWN_NODE",
+                "TREE_FULL",
             ]
         );
         for (i, c) in codes.iter().enumerate() {

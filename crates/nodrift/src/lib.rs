@@ -4,7 +4,8 @@
 //! orders with extraction that survives gimbal lock, interpolation (slerp, nlerp, squad,
 //! log/exp/pow, swing-twist), transforms that keep translation, rotation and scale apart
 //! ([`trs::Trs`]), the classic 4x4 "set rotation" strategies side by side ([`matrix`]), and a
-//! deterministic simulator of the matrix drift they suffer ([`drift`]).
+//! deterministic simulator of the matrix drift they suffer ([`drift`]), and scene hierarchies
+//! updated in one call, in `f64`, with dirty tracking ([`tree::TransformTree`]).
 //!
 //! Conventions, shared with WebGL, three.js and gl-matrix:
 //! - `f32` everywhere in the API; some functions compute in `f64` inside where accuracy needs it.
@@ -35,6 +36,7 @@ mod fmath;
 pub mod interp;
 pub mod matrix;
 pub mod quat;
+pub mod tree;
 pub mod trs;
 
 pub use error::{Error, Result};

@@ -1,0 +1,1027 @@
+//! [`TransformTree`]: a scene hierarchy whose world transforms are computed in one call,
+//! without drift, and precisely far from the origin.
+//!
+//! # Layout
+//!
+//! Nodes live in flat arrays. Each node has a stable **id** (a small integer below
+//! [`TransformTree::capacity`], handed out lowest first and reused after [`TransformTree::remove`])
+//! and a **slot** in the update order; the id -> slot table is the only indirection. Slots are
+//! kept parent-before-child (as in ozz-animation's `LocalToModelJob`), so [`TransformTree::update`]
+//! is one forward pass in which every parent is done before its children.
+//!
+//! - The **locals** are indexed by id, in three packed columns that a caller may also write in
+//!   bulk ([`TransformTree::local_translations_mut`] and its siblings, then
+//!   [`TransformTree::mark_changed`]): translation in `f64` (`x y z`), rotation in `f32`
+//!   (`x y z w`, normalized in `f64` when used), scale in `f32` (`x y z`).
+//! - The **world** transforms are indexed by slot and held in `f64` (a 3x3 and a translation),
+//!   so a node 10^7 m from the origin keeps far better than millimetres; they are rounded to
+//!   `f32` only on the way out, after an optional anchor (a camera, a floating origin) has been
+//!   subtracted in `f64` ([`TransformTree::write_world_matrices`]).
+//!
+//! # Dirty tracking
+//!
+//! Every setter marks its node. `update` does nothing at all when nothing is marked (an unchanged
+//! frame costs one branch), recomputes every node when everything is marked, and otherwise scans
+//! the slots once, recomputing the marked nodes and everything below them. Reading a world
+//! transform brings the tree up to date first, so a query never sees a stale value. The world
+//! transforms are recomputed from the locals every time, never accumulated, so the same locals
+//! give bit-identical world matrices, frame after frame.
+//!
+//! # Shear
+//!
+//! A parent with a non-uniform scale and a rotated child give a sheared world transform, which
+//! no translation, rotation and scale can hold (see [`crate::trs`]). The world matrices are exact
+//! either way; [`TransformTree::world_trs`] returns [`Error::ShearedMatrix`] instead of a wrong
+//! TRS, and [`TransformTree::reparent`] reports the shear it had to drop as a residual.
+//!
+//! ```
+//! use nodrift::glam::{DVec3, Quat, Vec3};
+//! use nodrift::tree::{NodeTrs, TransformTree};
+//!
+//! let mut tree = TransformTree::new(16)?;
+//! let sun = tree.add(None, NodeTrs::from_translation(DVec3::new(1.0e7, 0.0, 0.0)))?;
+//! let arm = tree.add(Some(sun), NodeTrs::new(DVec3::new(0.0, 2.0, 0.0), Quat::from_rotation_z(0.5), Vec3::ONE))?;
+//! tree.update();
+//! let mut m = [0.0_f32; 16];
+//! // Relative to an anchor near the nodes: small f32 numbers, exact to the micrometre.
+//! tree.write_world_matrices(&mut m, Some(&[arm]), DVec3::new(1.0e7, 0.0, 0.0))?;
+//! assert_eq!(&m[12..15], &[0.0, 2.0, 0.0]);
+//! tree.set_rotation(sun, Quat::from_rotation_z(core::f32::consts::FRAC_PI_2))?;
+//! let w = tree.world_trs(arm)?; // brought up to date first
+//! assert!((w.translation - DVec3::new(1.0e7 - 2.0, 0.0, 0.0)).length() < 1e-6);
+//! # Ok::<(), nodrift::Error>(())
+//! ```
+
+use glam::{DAffine3, DVec3, Mat4, Quat, Vec3, Vec4};
+
+use crate::error::{Error, Result};
+use crate::trs::{self, Trs};
+
+/// The largest capacity, in nodes (2^22: about 750 MiB of arrays).
+pub const MAX_CAPACITY: usize = 1 << 22;
+
+/// A free id, or "no slot".
+const NONE: u32 = u32::MAX;
+
+/// A world transform in `f64`: the columns of the 3x3, then the translation.
+type World = [f64; 12];
+
+const IDENTITY_WORLD: World = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+
+/// A local (or world) transform of a tree node: translation in `f64`, rotation and scale in
+/// `f32`. The matrix is `T * R * S`, as for [`Trs`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NodeTrs {
+    /// Where the node's origin goes, in its parent's space (`f64`: large worlds keep millimetres).
+    pub translation: DVec3,
+    /// The rotation; normalized (in `f64`) when the tree uses it, so it need not be exactly unit.
+    pub rotation: Quat,
+    /// The scale along each local axis, applied first.
+    pub scale: Vec3,
+}
+
+impl Default for NodeTrs {
+    #[inline]
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+impl NodeTrs {
+    /// No translation, no rotation, unit scale.
+    pub const IDENTITY: Self = Self::new(DVec3::ZERO, Quat::IDENTITY, Vec3::ONE);
+
+    /// A transform from its parts.
+    #[inline]
+    #[must_use]
+    pub const fn new(translation: DVec3, rotation: Quat, scale: Vec3) -> Self {
+        Self {
+            translation,
+            rotation,
+            scale,
+        }
+    }
+
+    /// A pure translation.
+    #[inline]
+    #[must_use]
+    pub const fn from_translation(translation: DVec3) -> Self {
+        Self::new(translation, Quat::IDENTITY, Vec3::ONE)
+    }
+
+    /// The same transform with the translation rounded to `f32`.
+    #[inline]
+    #[must_use]
+    pub fn to_trs(&self) -> Trs {
+        Trs::new(self.translation.as_vec3(), self.rotation, self.scale)
+    }
+
+    /// A node transform from a [`Trs`] (exact).
+    #[inline]
+    #[must_use]
+    pub fn from_trs(t: &Trs) -> Self {
+        Self::new(t.translation.as_dvec3(), t.rotation, t.scale)
+    }
+
+    /// Checks what the tree requires of a local: finite everywhere, a rotation of non-zero
+    /// length, components within `f32` range (the translation too, so that world matrices
+    /// relative to the origin stay finite for sane scales).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::NonFinite`] or [`Error::OutOfRange`] naming `translation`, `rotation` or `scale`;
+    /// [`Error::ZeroLength`] (`rotation`) for a zero quaternion.
+    pub fn check(&self) -> Result<()> {
+        check_parts(
+            self.translation.to_array(),
+            self.rotation.to_array(),
+            self.scale.to_array(),
+            ["translation", "rotation", "scale"],
+        )
+    }
+}
+
+/// The checks of [`NodeTrs::check`], on raw parts, with the argument names to report.
+fn check_parts(t: [f64; 3], q: [f32; 4], s: [f32; 3], names: [&'static str; 3]) -> Result<()> {
+    if !t.iter().all(|v| v.is_finite()) {
+        return Err(Error::NonFinite { arg: names[0] });
+    }
+    if !t.iter().all(|v| v.abs() <= f64::from(f32::MAX)) {
+        return Err(Error::OutOfRange {
+            arg: names[0],
+            expected: "components within the range of f32 (about 3.4e38)",
+        });
+    }
+    if !q.iter().all(|v| v.is_finite()) {
+        return Err(Error::NonFinite { arg: names[1] });
+    }
+    if q.iter().map(|&v| f64::from(v) * f64::from(v)).sum::<f64>() == 0.0 {
+        return Err(Error::ZeroLength { arg: names[1] });
+    }
+    if !s.iter().all(|v| v.is_finite()) {
+        return Err(Error::NonFinite { arg: names[2] });
+    }
+    Ok(())
+}
+
+/// A scene hierarchy: local TRS per node, world transforms in `f64`, dirty tracking. See the
+/// [module docs](self) for the layout and the rules.
+///
+/// All memory is allocated by [`TransformTree::new`]; nothing allocates afterwards, and no
+/// method panics on any input.
+#[derive(Clone, Debug)]
+pub struct TransformTree {
+    capacity: usize,
+    // ---- by id (`capacity` entries) ----
+    translations: Vec<f64>,
+    rotations: Vec<f32>,
+    scales: Vec<f32>,
+    /// The slot of each id, [`NONE`] for a free id.
+    slot_of: Vec<u32>,
+    /// Ids released by `remove`, reused last-in first-out.
+    free_ids: Vec<u32>,
+    /// Ids below this have been handed out at least once.
+    id_limit: u32,
+    // ---- by slot (`len` entries) ----
+    id_at: Vec<u32>,
+    /// The parent's position (slot + 1), or 0 for a root.
+    parent_at: Vec<u32>,
+    // ---- by position = slot + 1 (position 0 is the identity "parent" of every root) ----
+    world: Vec<World>,
+    /// Marked (before `update`), or recomputed in this pass (during it).
+    flags: Vec<u8>,
+    // ---- scratch for remove and reparent ----
+    mark: Vec<u8>,
+    remap: Vec<u32>,
+    moved: Vec<(u32, u32)>,
+    /// Some node is marked; the first marked position.
+    dirty: bool,
+    first_dirty: usize,
+    /// Every node is marked.
+    all_dirty: bool,
+}
+
+/// `Vec::with_capacity` that reports failure instead of aborting.
+fn alloc<T: Clone>(len: usize, fill: T) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len).map_err(|_| Error::OutOfMemory {
+        bytes: len.saturating_mul(core::mem::size_of::<T>()),
+    })?;
+    v.resize(len, fill);
+    Ok(v)
+}
+
+/// Reserves room for `len` elements in an empty vector.
+fn reserve<T>(len: usize) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len).map_err(|_| Error::OutOfMemory {
+        bytes: len.saturating_mul(core::mem::size_of::<T>()),
+    })?;
+    Ok(v)
+}
+
+impl TransformTree {
+    /// An empty tree with room for `capacity` nodes; every id's local is the identity.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::OutOfRange`] (`capacity`) above [`MAX_CAPACITY`].
+    /// - [`Error::OutOfMemory`] if the arrays cannot be allocated
+    ///   ([`TransformTree::bytes_for`] says how much they take).
+    pub fn new(capacity: usize) -> Result<Self> {
+        if capacity > MAX_CAPACITY {
+            return Err(Error::OutOfRange {
+                arg: "capacity",
+                expected: "an integer from 0 to 2^22",
+            });
+        }
+        let n = capacity;
+        let mut rotations = alloc(4 * n, 0.0_f32)?;
+        for q in rotations.chunks_exact_mut(4) {
+            q[3] = 1.0;
+        }
+        let mut world = reserve(n + 1)?;
+        world.push(IDENTITY_WORLD);
+        let mut flags = reserve(n + 1)?;
+        flags.push(0);
+        Ok(Self {
+            capacity: n,
+            translations: alloc(3 * n, 0.0)?,
+            rotations,
+            scales: alloc(3 * n, 1.0)?,
+            slot_of: alloc(n, NONE)?,
+            free_ids: reserve(n)?,
+            id_limit: 0,
+            id_at: reserve(n)?,
+            parent_at: reserve(n)?,
+            world,
+            flags,
+            mark: alloc(n + 1, 0)?,
+            remap: alloc(n + 1, 0)?,
+            moved: reserve(n)?,
+            dirty: false,
+            first_dirty: usize::MAX,
+            all_dirty: false,
+        })
+    }
+
+    /// The bytes a tree of `capacity` nodes allocates (about 200 per node).
+    #[inline]
+    #[must_use]
+    pub const fn bytes_for(capacity: usize) -> usize {
+        let per_node = 8 * 3 + 4 * 4 + 4 * 3 + 4 + 4 + 4 + 4 + 96 + 1 + 1 + 4 + 8;
+        capacity.saturating_mul(per_node).saturating_add(128)
+    }
+
+    /// The most nodes the tree can hold; ids are below it.
+    #[inline]
+    #[must_use]
+    pub const fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    /// The number of nodes.
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.id_at.len()
+    }
+
+    /// Whether the tree has no nodes.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.id_at.is_empty()
+    }
+
+    /// One more than the largest id handed out so far (ids are handed out lowest first, and
+    /// removed ids are reused before new ones): every node's id is below it.
+    #[inline]
+    #[must_use]
+    pub const fn id_limit(&self) -> u32 {
+        self.id_limit
+    }
+
+    /// Whether `id` is a node of the tree.
+    #[inline]
+    #[must_use]
+    pub fn contains(&self, id: u32) -> bool {
+        self.slot_of.get(id as usize).is_some_and(|&s| s != NONE)
+    }
+
+    /// The slot of node `id`, or [`Error::UnknownNode`] naming `arg`.
+    #[inline]
+    fn slot(&self, arg: &'static str, id: u32) -> Result<usize> {
+        match self.slot_of.get(id as usize) {
+            Some(&s) if s != NONE => Ok(s as usize),
+            _ => Err(Error::UnknownNode { arg, id }),
+        }
+    }
+
+    /// Adds a node under `parent` (`None` for a root) and returns its id.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::UnknownNode`] (`parent`) if `parent` is not a node.
+    /// - The errors of [`NodeTrs::check`] for `local`.
+    /// - [`Error::TreeFull`] if the tree holds `capacity` nodes.
+    pub fn add(&mut self, parent: Option<u32>, local: NodeTrs) -> Result<u32> {
+        let parent_pos = match parent {
+            None => 0,
+            Some(p) => self.slot("parent", p)? + 1,
+        };
+        local.check()?;
+        let id = match self.free_ids.pop() {
+            Some(id) => id,
+            None if (self.id_limit as usize) < self.capacity => {
+                self.id_limit += 1;
+                self.id_limit - 1
+            }
+            None => {
+                return Err(Error::TreeFull {
+                    capacity: self.capacity,
+                });
+            }
+        };
+        self.write_local(id as usize, &local);
+        let slot = self.id_at.len();
+        // Capacity was reserved in `new`: none of these pushes allocates.
+        self.id_at.push(id);
+        #[allow(clippy::cast_possible_truncation)]
+        self.parent_at.push(parent_pos as u32);
+        self.world.push(IDENTITY_WORLD);
+        self.flags.push(0);
+        #[allow(clippy::cast_possible_truncation)]
+        {
+            self.slot_of[id as usize] = slot as u32;
+        }
+        self.mark_pos(slot + 1);
+        Ok(id)
+    }
+
+    fn write_local(&mut self, i: usize, l: &NodeTrs) {
+        self.translations[3 * i..3 * i + 3].copy_from_slice(&l.translation.to_array());
+        self.rotations[4 * i..4 * i + 4].copy_from_slice(&l.rotation.to_array());
+        self.scales[3 * i..3 * i + 3].copy_from_slice(&l.scale.to_array());
+    }
+
+    #[inline]
+    fn mark_pos(&mut self, pos: usize) {
+        self.flags[pos] = 1;
+        self.dirty = true;
+        self.first_dirty = self.first_dirty.min(pos);
+    }
+
+    /// The parent of node `id` (`None` for a root).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownNode`] (`id`).
+    pub fn parent(&self, id: u32) -> Result<Option<u32>> {
+        let s = self.slot("id", id)?;
+        Ok(match self.parent_at[s] {
+            0 => None,
+            p => Some(self.id_at[p as usize - 1]),
+        })
+    }
+
+    /// The local transform of node `id`.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownNode`] (`id`).
+    pub fn local(&self, id: u32) -> Result<NodeTrs> {
+        self.slot("id", id)?;
+        let i = id as usize;
+        let t = &self.translations[3 * i..3 * i + 3];
+        let q = &self.rotations[4 * i..4 * i + 4];
+        let s = &self.scales[3 * i..3 * i + 3];
+        Ok(NodeTrs::new(
+            DVec3::new(t[0], t[1], t[2]),
+            Quat::from_xyzw(q[0], q[1], q[2], q[3]),
+            Vec3::new(s[0], s[1], s[2]),
+        ))
+    }
+
+    /// Sets the local transform of node `id` and marks it.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownNode`] (`id`), or those of [`NodeTrs::check`]; nothing changes then.
+    pub fn set_local(&mut self, id: u32, local: NodeTrs) -> Result<()> {
+        let s = self.slot("id", id)?;
+        local.check()?;
+        self.write_local(id as usize, &local);
+        self.mark_pos(s + 1);
+        Ok(())
+    }
+
+    /// Sets the translation of node `id` and marks it; rotation and scale are not touched.
+    ///
+    /// # Errors
+    ///
+    /// As [`TransformTree::set_local`].
+    pub fn set_translation(&mut self, id: u32, translation: DVec3) -> Result<()> {
+        let s = self.slot("id", id)?;
+        check_parts(
+            translation.to_array(),
+            [0.0, 0.0, 0.0, 1.0],
+            [1.0; 3],
+            ["translation", "rotation", "scale"],
+        )?;
+        let i = id as usize;
+        self.translations[3 * i..3 * i + 3].copy_from_slice(&translation.to_array());
+        self.mark_pos(s + 1);
+        Ok(())
+    }
+
+    /// Sets the rotation of node `id` and marks it. The scale is not read or written, so it
+    /// stays exactly as it was: the drift-free set-rotation, for a whole hierarchy.
+    ///
+    /// # Errors
+    ///
+    /// As [`TransformTree::set_local`].
+    pub fn set_rotation(&mut self, id: u32, rotation: Quat) -> Result<()> {
+        let s = self.slot("id", id)?;
+        check_parts(
+            [0.0; 3],
+            rotation.to_array(),
+            [1.0; 3],
+            ["translation", "rotation", "scale"],
+        )?;
+        let i = id as usize;
+        self.rotations[4 * i..4 * i + 4].copy_from_slice(&rotation.to_array());
+        self.mark_pos(s + 1);
+        Ok(())
+    }
+
+    /// Sets the scale of node `id` and marks it.
+    ///
+    /// # Errors
+    ///
+    /// As [`TransformTree::set_local`].
+    pub fn set_scale(&mut self, id: u32, scale: Vec3) -> Result<()> {
+        let s = self.slot("id", id)?;
+        check_parts(
+            [0.0; 3],
+            [0.0, 0.0, 0.0, 1.0],
+            scale.to_array(),
+            ["translation", "rotation", "scale"],
+        )?;
+        let i = id as usize;
+        self.scales[3 * i..3 * i + 3].copy_from_slice(&scale.to_array());
+        self.mark_pos(s + 1);
+        Ok(())
+    }
+
+    /// The local translations, `3 * capacity` numbers `x y z`, indexed by id.
+    #[inline]
+    #[must_use]
+    pub fn local_translations(&self) -> &[f64] {
+        &self.translations
+    }
+
+    /// The local rotations, `4 * capacity` numbers `x y z w`, indexed by id.
+    #[inline]
+    #[must_use]
+    pub fn local_rotations(&self) -> &[f32] {
+        &self.rotations
+    }
+
+    /// The local scales, `3 * capacity` numbers, indexed by id.
+    #[inline]
+    #[must_use]
+    pub fn local_scales(&self) -> &[f32] {
+        &self.scales
+    }
+
+    /// The local translations for writing in bulk; call [`TransformTree::mark_changed`] for the
+    /// ids written (nothing is checked or recomputed until then).
+    #[inline]
+    #[must_use]
+    pub fn local_translations_mut(&mut self) -> &mut [f64] {
+        &mut self.translations
+    }
+
+    /// The local rotations for writing in bulk; see [`TransformTree::local_translations_mut`].
+    #[inline]
+    #[must_use]
+    pub fn local_rotations_mut(&mut self) -> &mut [f32] {
+        &mut self.rotations
+    }
+
+    /// The local scales for writing in bulk; see [`TransformTree::local_translations_mut`].
+    #[inline]
+    #[must_use]
+    pub fn local_scales_mut(&mut self) -> &mut [f32] {
+        &mut self.scales
+    }
+
+    /// Marks the nodes with ids `first..first + count` as changed, after their locals were
+    /// written in bulk. Ids in the range that are not nodes are skipped. The locals of the range
+    /// are checked first, as the setters check them; on an error nothing is marked.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::OutOfRange`] (`count`) if the range goes beyond [`TransformTree::capacity`].
+    /// - [`Error::NonFinite`], [`Error::OutOfRange`] or [`Error::ZeroLength`] naming
+    ///   `localTranslations`, `localRotations` or `localScales` for a bad value; see
+    ///   [`TransformTree::first_bad_local`] for which node.
+    pub fn mark_changed(&mut self, first: u32, count: u32) -> Result<()> {
+        let (a, b) = (first as usize, first as usize + count as usize);
+        if b > self.capacity {
+            return Err(Error::OutOfRange {
+                arg: "count",
+                expected: "first + count at most the tree's capacity",
+            });
+        }
+        self.check_range(a, b).map_err(|(_, e)| e)?;
+        for id in a..b {
+            let s = self.slot_of[id];
+            if s != NONE {
+                self.mark_pos(s as usize + 1);
+            }
+        }
+        Ok(())
+    }
+
+    /// Marks every node as changed (checked as [`TransformTree::mark_changed`] does).
+    ///
+    /// # Errors
+    ///
+    /// As [`TransformTree::mark_changed`].
+    pub fn mark_all_changed(&mut self) -> Result<()> {
+        self.check_range(0, self.id_limit as usize)
+            .map_err(|(_, e)| e)?;
+        if !self.is_empty() {
+            self.all_dirty = true;
+            self.dirty = true;
+        }
+        Ok(())
+    }
+
+    /// The id of the first node in `first..first + count` whose local fails the checks of
+    /// [`TransformTree::mark_changed`], and its error.
+    #[must_use]
+    pub fn first_bad_local(&self, first: u32, count: u32) -> Option<(u32, Error)> {
+        let b = (first as usize + count as usize).min(self.capacity);
+        self.check_range((first as usize).min(b), b).err()
+    }
+
+    fn check_range(&self, a: usize, b: usize) -> core::result::Result<(), (u32, Error)> {
+        for id in a..b {
+            if self.slot_of[id] == NONE {
+                continue;
+            }
+            let t = &self.translations[3 * id..3 * id + 3];
+            let q = &self.rotations[4 * id..4 * id + 4];
+            let s = &self.scales[3 * id..3 * id + 3];
+            #[allow(clippy::cast_possible_truncation)]
+            check_parts(
+                [t[0], t[1], t[2]],
+                [q[0], q[1], q[2], q[3]],
+                [s[0], s[1], s[2]],
+                ["localTranslations", "localRotations", "localScales"],
+            )
+            .map_err(|e| (id as u32, e))?;
+        }
+        Ok(())
+    }
+
+    /// Whether some node is marked, so that [`TransformTree::update`] has work to do.
+    #[inline]
+    #[must_use]
+    pub const fn needs_update(&self) -> bool {
+        self.dirty
+    }
+
+    /// Recomputes the world transforms of the marked nodes and all their descendants, and
+    /// only those; returns immediately when nothing is marked.
+    pub fn update(&mut self) {
+        if !self.dirty {
+            return;
+        }
+        let n = self.id_at.len();
+        let (tr, ro, sc) = (&self.translations, &self.rotations, &self.scales);
+        let world = &mut self.world[..=n];
+        if self.all_dirty {
+            for (i, (&id, &p)) in self.id_at.iter().zip(&self.parent_at).enumerate() {
+                let (done, rest) = world.split_at_mut(i + 1);
+                rest[0] = compose(&done[p as usize], id as usize, tr, ro, sc);
+            }
+        } else {
+            let flags = &mut self.flags[..=n];
+            let start = self.first_dirty.max(1) - 1;
+            for i in start..n {
+                let p = self.parent_at[i] as usize;
+                if flags[i + 1] | flags[p] != 0 {
+                    flags[i + 1] = 1;
+                    let (done, rest) = world.split_at_mut(i + 1);
+                    rest[0] = compose(&done[p], self.id_at[i] as usize, tr, ro, sc);
+                }
+            }
+        }
+        self.flags.fill(0);
+        self.dirty = false;
+        self.all_dirty = false;
+        self.first_dirty = usize::MAX;
+    }
+
+    /// The world transform of node `id` in `f64` (brought up to date first).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownNode`] (`id`).
+    pub fn world_affine(&mut self, id: u32) -> Result<DAffine3> {
+        let s = self.slot("id", id)?;
+        self.update();
+        Ok(DAffine3::from_cols_array(&self.world[s + 1]))
+    }
+
+    /// The world matrix of node `id` relative to `anchor` (subtracted from the translation in
+    /// `f64`, then rounded once): `f32`, column-major. Pass [`DVec3::ZERO`] for the plain world matrix.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::UnknownNode`] (`id`); [`Error::NonFinite`] (`anchor`).
+    /// - [`Error::OutOfRange`] (`world`) if the matrix does not fit in `f32`.
+    pub fn world_matrix(&mut self, id: u32, anchor: DVec3) -> Result<Mat4> {
+        let mut m = [0.0; 16];
+        self.write_world_matrices(&mut m, Some(&[id]), anchor)?;
+        Ok(Mat4::from_cols_array(&m))
+    }
+
+    /// Writes `f32` column-major world matrices (brought up to date first), relative to
+    /// `anchor`: the anchor is subtracted from each translation in `f64` before rounding, so
+    /// the numbers sent to the GPU are small and exact near the anchor.
+    ///
+    /// With `ids`, `out` holds `16 * ids.len()` numbers, matrix `k` for node `ids[k]`. Without,
+    /// `out` holds `16 * k` numbers for some `k` from [`TransformTree::id_limit`] to
+    /// [`TransformTree::capacity`]: matrix `i` for id `i`, and zeros for ids that are not nodes
+    /// (a zero matrix draws nothing, which suits an instanced mesh).
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::WrongLength`] (`out`) for a length that does not fit.
+    /// - [`Error::UnknownNode`] (`ids`) for an id that is not a node (checked before anything
+    ///   is written); [`Error::NonFinite`] (`anchor`).
+    /// - [`Error::OutOfRange`] (`world`) if a matrix does not fit in `f32` (extreme scales); the
+    ///   matrices are written then, and some hold infinities.
+    pub fn write_world_matrices(
+        &mut self,
+        out: &mut [f32],
+        ids: Option<&[u32]>,
+        anchor: DVec3,
+    ) -> Result<()> {
+        if !anchor.is_finite() {
+            return Err(Error::NonFinite { arg: "anchor" });
+        }
+        let a = anchor.to_array();
+        let mut acc = 0.0_f32;
+        match ids {
+            Some(ids) => {
+                if out.len() != 16 * ids.len() {
+                    return Err(Error::WrongLength {
+                        arg: "out",
+                        expected: 16 * ids.len(),
+                        given: out.len(),
+                    });
+                }
+                for &id in ids {
+                    self.slot("ids", id)?;
+                }
+                self.update();
+                for (m, &id) in out.chunks_exact_mut(16).zip(ids) {
+                    let s = self.slot_of[id as usize] as usize;
+                    acc += to_f32_matrix(&self.world[s + 1], a, m);
+                }
+            }
+            None => {
+                let k = out.len() / 16;
+                if !out.len().is_multiple_of(16) || k < self.id_limit as usize || k > self.capacity
+                {
+                    return Err(Error::WrongLength {
+                        arg: "out",
+                        expected: 16 * self.id_limit as usize,
+                        given: out.len(),
+                    });
+                }
+                self.update();
+                for (m, &s) in out.chunks_exact_mut(16).zip(&self.slot_of) {
+                    if s == NONE {
+                        m.fill(0.0);
+                    } else {
+                        acc += to_f32_matrix(&self.world[s as usize + 1], a, m);
+                    }
+                }
+            }
+        }
+        if acc.is_finite() {
+            Ok(())
+        } else {
+            Err(Error::OutOfRange {
+                arg: "world",
+                expected: "world matrices that fit in f32 (below about 3.4e38)",
+            })
+        }
+    }
+
+    /// The world transform of node `id` as translation, rotation and scale (brought up to date
+    /// first), when it is one.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::UnknownNode`] (`id`).
+    /// - [`Error::ShearedMatrix`] when the world transform has shear (a non-uniformly scaled
+    ///   ancestor and a rotation below it): no TRS equals it, and none is returned. The world
+    ///   matrix is still exact ([`TransformTree::world_affine`]).
+    /// - [`Error::SingularMatrix`] for a zero scale on the way; [`Error::OutOfRange`] when the
+    ///   scale does not fit in `f32`.
+    pub fn world_trs(&mut self, id: u32) -> Result<NodeTrs> {
+        let w = self.world_affine(id)?;
+        let t = trs::Trs::from_mat4(&linear_part(&w))?;
+        Ok(NodeTrs::new(w.translation, t.rotation, t.scale))
+    }
+
+    /// Moves node `id` (with its subtree) under `parent` (`None`: make it a root).
+    ///
+    /// With `keep_world`, the local transform is solved so that the world transform stays as it
+    /// was: `L = P^-1 W` in `f64`, decomposed into the nearest TRS ([`trs::decompose_polar`]).
+    /// When the new parent's scale is non-uniform and the node is rotated against it, no TRS
+    /// keeps the world exactly; the returned residual says how much of the local 3x3 could not
+    /// be kept (Frobenius norm, rounding-sized when nothing was lost). Without `keep_world` the
+    /// local is kept and the residual is 0.
+    ///
+    /// # Errors
+    ///
+    /// - [`Error::UnknownNode`] (`id` or `parent`).
+    /// - [`Error::OutOfRange`] (`parent`) if `parent` is `id` or one of its descendants.
+    /// - With `keep_world`: [`Error::SingularMatrix`] if the new parent's or the node's world
+    ///   transform is singular (a zero scale), and the errors of [`NodeTrs::check`] if the
+    ///   solved local does not fit. Nothing changes on an error.
+    pub fn reparent(&mut self, id: u32, parent: Option<u32>, keep_world: bool) -> Result<f32> {
+        let s = self.slot("id", id)?;
+        let new_parent_pos = match parent {
+            None => 0,
+            Some(p) => self.slot("parent", p)? + 1,
+        };
+        if new_parent_pos > s {
+            // Only a node after `id` can be in its subtree (parents come first).
+            self.mark_subtree(s);
+            let inside = self.mark[new_parent_pos] != 0;
+            self.mark[..=self.id_at.len()].fill(0);
+            if inside {
+                return Err(Error::OutOfRange {
+                    arg: "parent",
+                    expected: "a node outside the subtree of `id` (a node cannot be its own ancestor)",
+                });
+            }
+        }
+        let mut residual = 0.0;
+        if keep_world {
+            self.update();
+            let w = DAffine3::from_cols_array(&self.world[s + 1]);
+            let p = DAffine3::from_cols_array(&self.world[new_parent_pos]);
+            let det = p.matrix3.determinant();
+            if det == 0.0 || !det.is_finite() {
+                #[allow(clippy::cast_possible_truncation)]
+                return Err(Error::SingularMatrix {
+                    determinant: det as f32,
+                });
+            }
+            let l = p.inverse() * w;
+            let polar = trs::decompose_polar(&linear_part(&l))?;
+            let local = NodeTrs::new(l.translation, polar.rotation, polar.scale);
+            local.check()?;
+            self.write_local(id as usize, &local);
+            residual = polar.residual;
+        }
+        if new_parent_pos > s {
+            self.move_subtree_after(s, new_parent_pos);
+        } else {
+            #[allow(clippy::cast_possible_truncation)]
+            {
+                self.parent_at[s] = new_parent_pos as u32;
+            }
+            self.mark_pos(s + 1);
+        }
+        Ok(residual)
+    }
+
+    /// Removes node `id` and its whole subtree; returns how many nodes were removed. Their ids
+    /// become free (reused by later `add`s) and their locals are reset to the identity.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::UnknownNode`] (`id`).
+    pub fn remove(&mut self, id: u32) -> Result<usize> {
+        let s = self.slot("id", id)?;
+        self.mark_subtree(s);
+        let n = self.id_at.len();
+        let mut w = 0;
+        let mut removed = 0;
+        self.remap[0] = 0;
+        for r in 0..n {
+            let rid = self.id_at[r];
+            if self.mark[r + 1] == 0 {
+                self.remap[r + 1] = (w + 1) as u32;
+                self.id_at[w] = rid;
+                self.parent_at[w] = self.remap[self.parent_at[r] as usize];
+                self.world[w + 1] = self.world[r + 1];
+                self.flags[w + 1] = self.flags[r + 1];
+                self.slot_of[rid as usize] = w as u32;
+                w += 1;
+            } else {
+                self.slot_of[rid as usize] = NONE;
+                self.write_local(rid as usize, &NodeTrs::IDENTITY);
+                self.free_ids.push(rid);
+                removed += 1;
+            }
+        }
+        self.mark[..=n].fill(0);
+        self.id_at.truncate(w);
+        self.parent_at.truncate(w);
+        self.world.truncate(w + 1);
+        self.flags.truncate(w + 1);
+        if self.dirty {
+            // Positions moved: recompute from the first that could have.
+            self.first_dirty = self.first_dirty.min(s + 1);
+        }
+        Ok(removed)
+    }
+
+    /// Sets `mark` for slot `s` and every slot below it (one forward pass: parents come first).
+    fn mark_subtree(&mut self, s: usize) {
+        let n = self.id_at.len();
+        self.mark[s + 1] = 1;
+        for j in s + 1..n {
+            self.mark[j + 1] = self.mark[self.parent_at[j] as usize];
+        }
+    }
+
+    /// Moves the subtree of slot `s` to the end, under the node at position `new_parent_pos`
+    /// (which is after `s` and outside the subtree), keeping both orders parent-before-child.
+    fn move_subtree_after(&mut self, s: usize, new_parent_pos: usize) {
+        self.mark_subtree(s);
+        let n = self.id_at.len();
+        self.moved.clear();
+        let mut w = 0;
+        self.remap[0] = 0;
+        for r in 0..n {
+            let rid = self.id_at[r];
+            if self.mark[r + 1] == 0 {
+                self.remap[r + 1] = (w + 1) as u32;
+                self.id_at[w] = rid;
+                self.parent_at[w] = self.remap[self.parent_at[r] as usize];
+                self.world[w + 1] = self.world[r + 1];
+                self.flags[w + 1] = self.flags[r + 1];
+                self.slot_of[rid as usize] = w as u32;
+                w += 1;
+            } else {
+                // `moved` had `capacity` reserved: no allocation.
+                self.moved.push((rid, self.parent_at[r]));
+                self.remap[r + 1] = 0;
+            }
+        }
+        // Old positions of the moved nodes, in order, to remap their parents.
+        let mut k = 0;
+        for r in 0..n {
+            if self.mark[r + 1] != 0 {
+                self.remap[r + 1] = (w + k + 1) as u32;
+                k += 1;
+            }
+        }
+        let new_parent = self.remap[new_parent_pos];
+        for (k, &(rid, old_parent)) in self.moved.iter().enumerate() {
+            let slot = w + k;
+            self.id_at[slot] = rid;
+            self.parent_at[slot] = if k == 0 {
+                new_parent
+            } else {
+                self.remap[old_parent as usize]
+            };
+            self.flags[slot + 1] = u8::from(k == 0);
+            self.slot_of[rid as usize] = slot as u32;
+        }
+        self.mark[..=n].fill(0);
+        self.dirty = true;
+        self.first_dirty = self.first_dirty.min(s + 1);
+    }
+}
+
+/// The 3x3 of `w` as an `f32` matrix with no translation (for the decompositions).
+#[allow(clippy::cast_possible_truncation)]
+fn linear_part(w: &DAffine3) -> Mat4 {
+    let c = |v: glam::DVec3| Vec4::new(v.x as f32, v.y as f32, v.z as f32, 0.0);
+    Mat4::from_cols(
+        c(w.matrix3.x_axis),
+        c(w.matrix3.y_axis),
+        c(w.matrix3.z_axis),
+        Vec4::W,
+    )
+}
+
+/// The world transform of node `id` under the world `p`: `P * (T R S)`, in `f64`. The rotation
+/// is normalized on the way (the factor `2 / |q|^2`, no square root).
+#[inline(always)]
+fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> World {
+    let t = &tr[3 * id..3 * id + 3];
+    let q = &ro[4 * id..4 * id + 4];
+    let s = &sc[3 * id..3 * id + 3];
+    let (x, y, z, w) = (
+        f64::from(q[0]),
+        f64::from(q[1]),
+        f64::from(q[2]),
+        f64::from(q[3]),
+    );
+    let f = 2.0 / (x * x + y * y + z * z + w * w);
+    let (xf, yf, zf) = (x * f, y * f, z * f);
+    let (xx, yy, zz) = (x * xf, y * yf, z * zf);
+    let (xy, xz, yz) = (x * yf, x * zf, y * zf);
+    let (wx, wy, wz) = (w * xf, w * yf, w * zf);
+    let (sx, sy, sz) = (f64::from(s[0]), f64::from(s[1]), f64::from(s[2]));
+    // The local 3x3, column by column: R * S.
+    let l = [
+        [(1.0 - (yy + zz)) * sx, (xy + wz) * sx, (xz - wy) * sx],
+        [(xy - wz) * sy, (1.0 - (xx + zz)) * sy, (yz + wx) * sy],
+        [(xz + wy) * sz, (yz - wx) * sz, (1.0 - (xx + yy)) * sz],
+    ];
+    let mut out = [0.0; 12];
+    for (j, c) in l.iter().enumerate() {
+        for i in 0..3 {
+            out[3 * j + i] = p[i] * c[0] + p[3 + i] * c[1] + p[6 + i] * c[2];
+        }
+    }
+    for i in 0..3 {
+        out[9 + i] = p[i] * t[0] + p[3 + i] * t[1] + p[6 + i] * t[2] + p[9 + i];
+    }
+    out
+}
+
+/// Writes `w` as an `f32` column-major matrix relative to `anchor`; returns a number that is
+/// finite exactly when every written value is.
+#[inline(always)]
+#[allow(clippy::cast_possible_truncation)]
+fn to_f32_matrix(w: &World, anchor: [f64; 3], m: &mut [f32]) -> f32 {
+    let mut acc = 0.0_f32;
+    for j in 0..3 {
+        for i in 0..3 {
+            let v = w[3 * j + i] as f32;
+            m[4 * j + i] = v;
+            acc += v * 0.0;
+        }
+        m[4 * j + 3] = 0.0;
+    }
+    for i in 0..3 {
+        let v = (w[9 + i] - anchor[i]) as f32;
+        m[12 + i] = v;
+        acc += v * 0.0;
+    }
+    m[15] = 1.0;
+    acc
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg_attr(not(target_family = "wasm"), test)]
+    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    fn ids_are_reused_and_errors_name_the_argument() {
+        let mut t = TransformTree::new(3).unwrap_or_else(|e| panic!("{e}"));
+        let a = t
+            .add(None, NodeTrs::IDENTITY)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let b = t
+            .add(Some(a), NodeTrs::IDENTITY)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let c = t
+            .add(Some(b), NodeTrs::IDENTITY)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!((a, b, c), (0, 1, 2));
+        assert_eq!(
+            t.add(None, NodeTrs::IDENTITY),
+            Err(Error::TreeFull { capacity: 3 })
+        );
+        assert_eq!(t.remove(b), Ok(2));
+        assert_eq!(t.len(), 1);
+        assert!(!t.contains(c));
+        assert_eq!(
+            t.set_rotation(c, Quat::IDENTITY),
+            Err(Error::UnknownNode { arg: "id", id: 2 })
+        );
+        assert_eq!(t.add(Some(a), NodeTrs::IDENTITY), Ok(c));
+        assert_eq!(t.id_limit(), 3);
+        assert_eq!(
+            t.reparent(a, Some(c), false),
+            Err(Error::OutOfRange {
+                arg: "parent",
+                expected: "a node outside the subtree of `id` (a node cannot be its own ancestor)"
+            })
+        );
+        assert_eq!(
+            t.set_rotation(a, Quat::from_xyzw(0.0, 0.0, 0.0, 0.0)),
+            Err(Error::ZeroLength { arg: "rotation" })
+        );
+    }
+}
