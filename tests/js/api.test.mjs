@@ -27,7 +27,7 @@ test("init is idempotent and returns the instance: a frozen { memory }", async (
 
 test("the package exports exactly the documented API", () => {
   const expected = [
-    "DriftSimulator", "F32Buffer", "Quat", "TransformPool", "Trs", "composeTrs", "decompose", "decomposePolar", "default",
+    "DriftSimulator", "F32Buffer", "Quat", "TransformPool", "TransformTree", "Trs", "composeTrs", "decompose", "decomposePolar", "default",
     "eulerToQuats", "hamiltonQuats", "initSync", "isInitialized", "mulMat4s", "mulQuats", "normalizeQuats", "orthogonalityError",
     "orthonormalizeGramSchmidt", "quantizeScale", "quatsToEuler", "rotateVec3s", "scaleOf", "setRotationAndScale",
     "setRotationNaive", "setRotationQuantized", "slerpQuats", "slerpQuatsEach", "transformPoints",

@@ -292,7 +292,10 @@ test("fuzz: no export ever traps, whatever it is given", () => {
       }
       for (const key of Object.getOwnPropertyNames(value.prototype)) {
         if (["constructor", "free"].includes(key)) continue;
-        const make = { Quat: () => I(), Trs: () => new Trs(), TransformPool: () => new TransformPool(2), DriftSimulator: () => new DriftSimulator() }[name];
+        const make = {
+          Quat: () => I(), Trs: () => new Trs(), TransformPool: () => new TransformPool(2), DriftSimulator: () => new DriftSimulator(),
+          F32Buffer: () => new nd.F32Buffer(4), TransformTree: () => { const t = new nd.TransformTree(2); t.add(-1); return t; },
+        }[name];
         targets.push([`${name}#${key}`, (...a) => {
           const obj = make();
           const d = Object.getOwnPropertyDescriptor(value.prototype, key);

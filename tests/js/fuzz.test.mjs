@@ -59,6 +59,7 @@ const COST_CAPS = {
   "DriftSimulator.step": { arg: 0, max: 4096 },
   "new TransformPool": { arg: 0, max: 65536 },
   "new F32Buffer": { arg: 0, max: 65536 },
+  "new TransformTree": { arg: 0, max: 65536 },
 };
 
 // ---------------------------------------------------------------------------------------------

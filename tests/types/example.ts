@@ -6,10 +6,10 @@ import init, {
   DriftSimulator, F32Buffer, Quat, TransformPool, Trs, composeTrs, decompose, decomposePolar, eulerToQuats, hamiltonQuats,
   initSync, isInitialized, mulMat4s, mulQuats, normalizeQuats, orthogonalityError, orthonormalizeGramSchmidt,
   quantizeScale, quatsToEuler, rotateVec3s, scaleOf, setRotationAndScale, setRotationNaive, setRotationQuantized,
-  slerpQuats, slerpQuatsEach, transformPoints,
+  slerpQuats, slerpQuatsEach, transformPoints, TransformTree,
   type AxisAngle, type DriftOptions, type DriftResult, type DriftSeries, type DriftSource, type DriftStrategy,
   type ErrorCode, type EulerOrder, type InitOutput, type NodriftError, type PolarDecomposition, type QuatLike,
-  type SwingTwist, type TrsLike,
+  type SwingTwist, type TrsLike, type NodeTrs, type ReparentOptions,
 } from "nodrift";
 
 const out: InitOutput = await init();
@@ -132,6 +132,34 @@ pool.free();
   scoped.compose();
 }
 
+// TransformTree: a hierarchy, world matrices in one call.
+const tree = new TransformTree(8);
+const root: number = tree.add(-1, [1e7, 0, 0]);
+const arm: number = tree.add(root, [0, 2, 0], q, [1, 1, 1]);
+const tip = tree.add(arm);
+tree.setLocal(tip, [0, 1, 0], Quat.identity(), [2, 2, 2]).setTranslation(tip, 0, 1, 0).setTranslation(tip, [0, 1, 0]);
+tree.setRotation(arm, q).setScale(arm, 1, 1, 1).setScale(arm, [1, 2, 1]);
+tree.localRotations.set([0, 0, 0, 1], 4 * tip);
+tree.markChanged(tip, 1).markAllChanged().update();
+const treeViews: number = tree.localTranslations.length + tree.localScales.length + tree.size + tree.capacity + tree.idLimit;
+const wm: Float32Array = tree.worldMatrix(tip, new Float32Array(16));
+const wp: Float64Array = tree.worldPosition(tip);
+const wt: NodeTrs = tree.worldTrs(tip);
+const wt2: NodeTrs | null = tree.tryWorldTrs(tip);
+const instances: Float32Array = tree.writeWorldMatrices(new Float32Array(16 * tree.capacity), null, wp);
+const some: F32Buffer = tree.writeWorldMatrices(new F32Buffer(32), [root, tip], [1e7, 0, 0]);
+const ro: ReparentOptions = { keepWorld: true };
+const treeResidual: number = tree.reparent(tip, root, ro) + tree.reparent(tip, -1);
+const parentOfTip: number = tree.parentOf(tip);
+const isNode: boolean = tree.has(tip);
+const localOfTip: NodeTrs = tree.getLocal(tip);
+const treeTrs: Trs = Trs.fromParts(localOfTip.translation, localOfTip.rotation, localOfTip.scale);
+const removed: number = tree.remove(arm);
+// @ts-expect-error: reparent takes an options object, not a boolean
+tree.reparent(tip, root, true);
+some.free();
+tree.free();
+
 const options: DriftOptions = { scale: 1.7, source: "fresh_f64", mantissaBits: null };
 const sim = new DriftSimulator(options);
 sim.step(100);
@@ -149,4 +177,5 @@ export {
   memory, ready, angles, v1, v2, axis, angle, len, inPlace, raw, d, flags, withThree, arr, into, json, s, scale, inv,
   product, productOut, invTrs, inv2, mm, p, dir, mid, back, eq, residual, sc, oe, qs, views, frames, source,
   fromArr, aa1, aa2, m3, m4, arc, look, sq, tan, bufLen,
+  treeViews, wm, wt, wt2, instances, treeResidual, parentOfTip, isNode, treeTrs, removed,
 };

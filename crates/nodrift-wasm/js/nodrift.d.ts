@@ -12,7 +12,7 @@
 /** The `code` of the Errors nodrift throws, for telling expected outcomes apart without parsing messages. */
 export type ErrorCode =
   | "NON_FINITE" | "ZERO_LENGTH" | "UNKNOWN_EULER_ORDER" | "SINGULAR" | "REFLECTION" | "PROJECTIVE"
-  | "SHEAR" | "OUT_OF_RANGE" | "WRONG_LENGTH" | "OUT_OF_MEMORY" | "FREED";
+  | "SHEAR" | "OUT_OF_RANGE" | "WRONG_LENGTH" | "OUT_OF_MEMORY" | "FREED" | "UNKNOWN_NODE" | "TREE_FULL";
 
 /** An Error thrown by nodrift. */
 export interface NodriftError extends Error {
@@ -493,6 +493,103 @@ export class DriftSimulator {
   /** The downsampled history of `strategy`, for plotting. */
   series(strategy: DriftStrategy): DriftSeries;
   /** Frees the simulator's memory; harmless twice. */
+  free(): void;
+  [Symbol.dispose](): void;
+}
+
+/** A node transform of a {@link TransformTree}: translation in f64, rotation and scale in f32 (a valid `TrsLike`). */
+export interface NodeTrs {
+  translation: Float64Array;
+  rotation: Quat;
+  scale: Float32Array;
+}
+
+/** Options of {@link TransformTree.reparent}. */
+export interface ReparentOptions {
+  /** Solve the local transform so the world transform stays (default `false`: keep the local). */
+  keepWorld?: boolean;
+}
+
+/**
+ * A scene hierarchy in wasm memory: per node a local translation (f64), rotation and scale
+ * (f32) and a parent; world transforms held in f64 and computed in one call, for the changed
+ * nodes and their descendants only (`update()`; nothing at all when nothing changed). World
+ * matrices come out as f32 column-major, optionally relative to an anchor subtracted in f64
+ * (a camera or floating origin), so a scene 10^7 m from the origin keeps sub-millimetre
+ * precision on the GPU. World transforms are recomputed from the locals, never accumulated:
+ * the same locals give bit-identical matrices forever.
+ *
+ * **Ids**: `add` returns a node id, a small integer below `capacity`, handed out lowest first
+ * and reused after `remove`. The local views are indexed by id (`localRotations[4 * id + k]`)
+ * and `writeWorldMatrices(out)` puts node `id`'s matrix at `out[16 * id]`.
+ *
+ * **Bulk writes**: write the views, then call `markChanged(first, count)` (or
+ * `markAllChanged()`) for the ids written; the values are checked there. Views are detached
+ * when wasm memory grows: read the getters again after calls into nodrift.
+ *
+ * Owns wasm memory: `free()` it (or `using`). Methods on a freed tree throw (code `"FREED"`);
+ * a bad id throws code `"UNKNOWN_NODE"`, a full tree `"TREE_FULL"`.
+ */
+export class TransformTree {
+  /** An empty tree with room for `capacity` nodes (an integer from 0 to 2^22). @throws RangeError (code OUT_OF_MEMORY) when memory runs out. */
+  constructor(capacity: number);
+  /** The number of nodes. */
+  readonly size: number;
+  /** The most nodes the tree can hold; ids are below it. */
+  readonly capacity: number;
+  /** One more than the largest id handed out so far: every node's id is below it. */
+  readonly idLimit: number;
+  /** `3 * capacity` f64 `x y z` indexed by id, a view of wasm memory; call `markChanged` after writing. */
+  readonly localTranslations: Float64Array;
+  /** `4 * capacity` f32 `x y z w` indexed by id, a view of wasm memory; call `markChanged` after writing. */
+  readonly localRotations: Float32Array;
+  /** `3 * capacity` f32 indexed by id, a view of wasm memory; call `markChanged` after writing. */
+  readonly localScales: Float32Array;
+  /** Adds a node under `parent` (a node id, or -1 / null for a root); returns its id. Defaults: no translation, identity rotation, unit scale. */
+  add(parent: number | null, translation?: Vec3Like, rotation?: QuatLike, scale?: Vec3Like): number;
+  /** Removes node `id` and its subtree; returns how many nodes were removed. */
+  remove(id: number): number;
+  /** Whether `id` is a node of the tree. */
+  has(id: number): boolean;
+  /** The parent of node `id`, or -1 for a root. */
+  parentOf(id: number): number;
+  /** Sets the local transform of node `id`. */
+  setLocal(id: number, translation: Vec3Like, rotation: QuatLike, scale: Vec3Like): this;
+  /** Sets the local translation of node `id` (kept in f64). */
+  setTranslation(id: number, v: Vec3Like): this;
+  setTranslation(id: number, x: number, y: number, z: number): this;
+  /** Sets the local rotation of node `id`; its scale is not touched (exact forever). */
+  setRotation(id: number, q: QuatLike): this;
+  /** Sets the local scale of node `id`. */
+  setScale(id: number, v: Vec3Like): this;
+  setScale(id: number, x: number, y: number, z: number): this;
+  /** The local transform of node `id`. */
+  getLocal(id: number): NodeTrs;
+  /** Marks ids `first .. first + count - 1` as changed after writing their locals through the views (checked; ids that are not nodes are skipped). */
+  markChanged(first: number, count?: number): this;
+  /** Marks every node as changed after writing through the views (checked). */
+  markAllChanged(): this;
+  /** Recomputes the world transforms of the changed nodes and their descendants only. */
+  update(): this;
+  /** The world matrix of node `id` (brought up to date first): f32, column-major. */
+  worldMatrix(id: number, out?: Float32Array | Float64Array): Float32Array;
+  /** The world position of node `id` in f64 (an anchor that follows a node). */
+  worldPosition(id: number): Float64Array;
+  worldPosition<T extends Float32Array | Float64Array>(id: number, out: T): T;
+  /** The world transform of node `id`. @throws Error (code SHEAR) when it has shear: see `tryWorldTrs`. */
+  worldTrs(id: number): NodeTrs;
+  /** The world transform of node `id`, or `null` when it has shear or is singular. */
+  tryWorldTrs(id: number): NodeTrs | null;
+  /**
+   * f32 column-major world matrices into `out` (e.g. `InstancedMesh.instanceMatrix.array`):
+   * for `ids` (`out.length === 16 * ids.length`), or for ids `0 .. out.length / 16 - 1`
+   * (from `16 * idLimit` to `16 * capacity` floats; zeros for ids that are not nodes).
+   * `anchor` is subtracted from every translation in f64 before rounding.
+   */
+  writeWorldMatrices<T extends Float32Array | F32Buffer>(out: T, ids?: ArrayLike<number> | null, anchor?: Vec3Like | null): T;
+  /** Moves node `id` under `newParent` (-1 / null: a root); returns the residual of `keepWorld` (0 without). */
+  reparent(id: number, newParent: number | null, options?: ReparentOptions): number;
+  /** Frees the tree's memory; harmless twice. */
   free(): void;
   [Symbol.dispose](): void;
 }

@@ -7,6 +7,7 @@
 //   matrix.js     the seed's set-rotation strategies on 4x4 matrices
 //   batch.js      batch functions over typed arrays, copied through the staging area in chunks
 //   resources.js  `TransformPool`, `DriftSimulator`, `F32Buffer`: handles to wasm memory, with `free()`
+//   tree.js       `TransformTree`: a scene hierarchy in wasm memory, world matrices in one call
 export { default, initSync, isInitialized } from "./wasm.js";
 export { Quat } from "./quat.js";
 export { Trs, decompose, decomposePolar } from "./trs.js";
@@ -19,3 +20,4 @@ export {
   slerpQuatsEach, transformPoints,
 } from "./batch.js";
 export { DriftSimulator, F32Buffer, TransformPool } from "./resources.js";
+export { TransformTree } from "./tree.js";

@@ -12,14 +12,14 @@ import { O, RATES, SOURCES, STRATEGIES, describe, fail, wasmMemory } from "./was
 
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 
-function freed(F, what) {
+export function freed(F, what) {
   const e = new Error(`${F}: this ${what} was already freed (by free() or \`using\`); it cannot be used any more`);
   e.code = "FREED";
   return e;
 }
 
 /** The TypeError for a receiver that is not an object made by the class's constructor. */
-function notMade(F, cls, self) {
+export function notMade(F, cls, self) {
   const what = self !== null && typeof self === "object" && Object.getPrototypeOf(self)?.constructor?.name === cls
     ? `an object that only looks like one (a copy, or made with Object.create): it has no memory of its own`
     : describe(self);

@@ -54,6 +54,15 @@ thread_local! {
     static BUFFERS: RefCell<Slab<Aligned>> = const { RefCell::new(Slab::new()) };
 }
 
+/// Runs `f` on the floats of buffer `handle` (for kernels of other resources that write into a
+/// buffer, such as the tree's world matrices).
+pub(crate) fn with_buffer_mut<R>(
+    handle: u32,
+    f: impl FnOnce(&mut [f32]) -> nodrift::Result<R>,
+) -> nodrift::Result<R> {
+    BUFFERS.with_borrow_mut(|s| s.get_mut(handle).and_then(|b| f(b.get_mut())))
+}
+
 /// A buffer of `len` zeros: its handle, or 0 with the error kept.
 #[wasm_bindgen]
 #[must_use]

@@ -2,7 +2,7 @@
 //!
 //! The private, low-level wasm surface of the npm package `nodrift`. Users never see it: the
 //! public API is the hand-written JS layer in `js/` (`Quat`, `Trs`, the batch functions,
-//! `TransformPool`, `DriftSimulator`), which holds values as plain JS objects and calls in here
+//! `TransformPool`, `TransformTree`, `DriftSimulator`), which holds values as plain JS objects and calls in here
 //! for every computation.
 //!
 //! The shape of every export is the same, so that a call costs no allocation and JS keeps
@@ -27,4 +27,5 @@ pub mod matrix;
 pub mod pool;
 pub mod quat;
 mod slab;
+pub mod tree;
 pub mod trs;

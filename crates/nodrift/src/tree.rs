@@ -325,6 +325,7 @@ impl TransformTree {
     /// - [`Error::UnknownNode`] (`parent`) if `parent` is not a node.
     /// - The errors of [`NodeTrs::check`] for `local`.
     /// - [`Error::TreeFull`] if the tree holds `capacity` nodes.
+    #[inline(never)]
     pub fn add(&mut self, parent: Option<u32>, local: NodeTrs) -> Result<u32> {
         let parent_pos = match parent {
             None => 0,
@@ -568,7 +569,26 @@ impl TransformTree {
         self.check_range((first as usize).min(b), b).err()
     }
 
+    #[inline(never)]
     fn check_range(&self, a: usize, b: usize) -> core::result::Result<(), (u32, Error)> {
+        // One branch-free pass over the whole range first (free ids hold the identity unless a
+        // caller wrote into them); only when it finds something is each node checked in turn.
+        let max = f64::from(f32::MAX);
+        let t_bad = self.translations[3 * a..3 * b]
+            .iter()
+            .fold(false, |bad, v| bad | (v.is_nan() || v.abs() > max));
+        let q_bad = self.rotations[4 * a..4 * b]
+            .chunks_exact(4)
+            .fold(false, |bad, q| {
+                let n = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+                bad | !(n.is_finite() && n > 1e-30)
+            });
+        let s_bad = self.scales[3 * a..3 * b]
+            .iter()
+            .fold(false, |bad, v| bad | !v.is_finite());
+        if !(t_bad | q_bad | s_bad) {
+            return Ok(());
+        }
         for id in a..b {
             if self.slot_of[id] == NONE {
                 continue;
@@ -597,6 +617,9 @@ impl TransformTree {
 
     /// Recomputes the world transforms of the marked nodes and all their descendants, and
     /// only those; returns immediately when nothing is marked.
+    // Not inlined: the bodies are large and the wasm surface calls them from many exports;
+    // inlined into each (opt-level 3), they cost about 10 KiB gzip for no measurable speed.
+    #[inline(never)]
     pub fn update(&mut self) {
         if !self.dirty {
             return;
@@ -667,6 +690,7 @@ impl TransformTree {
     ///   is written); [`Error::NonFinite`] (`anchor`).
     /// - [`Error::OutOfRange`] (`world`) if a matrix does not fit in `f32` (extreme scales); the
     ///   matrices are written then, and some hold infinities.
+    #[inline(never)]
     pub fn write_world_matrices(
         &mut self,
         out: &mut [f32],
@@ -702,7 +726,7 @@ impl TransformTree {
                 {
                     return Err(Error::WrongLength {
                         arg: "out",
-                        expected: 16 * self.id_limit as usize,
+                        expected: 16 * k.clamp(self.id_limit as usize, self.capacity),
                         given: out.len(),
                     });
                 }
@@ -737,6 +761,7 @@ impl TransformTree {
     ///   matrix is still exact ([`TransformTree::world_affine`]).
     /// - [`Error::SingularMatrix`] for a zero scale on the way; [`Error::OutOfRange`] when the
     ///   scale does not fit in `f32`.
+    #[inline(never)]
     pub fn world_trs(&mut self, id: u32) -> Result<NodeTrs> {
         let w = self.world_affine(id)?;
         let t = trs::Trs::from_mat4(&linear_part(&w))?;
@@ -759,6 +784,7 @@ impl TransformTree {
     /// - With `keep_world`: [`Error::SingularMatrix`] if the new parent's or the node's world
     ///   transform is singular (a zero scale), and the errors of [`NodeTrs::check`] if the
     ///   solved local does not fit. Nothing changes on an error.
+    #[inline(never)]
     pub fn reparent(&mut self, id: u32, parent: Option<u32>, keep_world: bool) -> Result<f32> {
         let s = self.slot("id", id)?;
         let new_parent_pos = match parent {
@@ -814,6 +840,7 @@ impl TransformTree {
     /// # Errors
     ///
     /// [`Error::UnknownNode`] (`id`).
+    #[inline(never)]
     pub fn remove(&mut self, id: u32) -> Result<usize> {
         let s = self.slot("id", id)?;
         self.mark_subtree(s);
@@ -861,6 +888,7 @@ impl TransformTree {
 
     /// Moves the subtree of slot `s` to the end, under the node at position `new_parent_pos`
     /// (which is after `s` and outside the subtree), keeping both orders parent-before-child.
+    #[inline(never)]
     fn move_subtree_after(&mut self, s: usize, new_parent_pos: usize) {
         self.mark_subtree(s);
         let n = self.id_at.len();
