@@ -408,14 +408,20 @@ export class TransformTree {
     const cap = this.#cap;
     const wrong = (expected) => Object.assign(new Error(`${F}: \`out\` has length ${len}, expected ${expected}`), { code: "WRONG_LENGTH" });
     if (list === null) {
-      if (len % 16 !== 0 || len > 16 * cap) throw wrong(16 * Math.min(Math.max(Math.floor(len / 16), this.idLimit), cap));
+      O();
+      if (raw.tree_info(h) !== 0) throw fail(F);
+      const limit = O()[2];
+      if (len % 16 !== 0 || len > 16 * cap || len < 16 * limit) throw wrong(16 * Math.min(Math.max(Math.floor(len / 16), limit), cap));
       const k = len / 16;
       if (bh !== 0) {
         if (raw.tree_write_matrices_to_buffer(h, bh, 0, 0, k, a[0], a[1], a[2]) !== 0) throw fail(F);
       } else {
-        if (raw.tree_write_matrices(h, 0, k, a[0], a[1], a[2]) !== 0) throw fail(F);
+        // The tree keeps its f32 matrices up to date (only the changed ones are rewritten by
+        // `update`, for the same anchor): one copy out of wasm memory.
+        const o = O();
+        if (raw.tree_world_matrices(h, a[0], a[1], a[2]) !== 0) throw fail(F);
         // (Nothing to copy for an empty `out`, which may be a detached array.)
-        if (len > 0) taSet.call(out, TransformTree.#v(this)[3].subarray(0, len));
+        if (len > 0) taSet.call(out, new F32(wasmMemory().buffer, o[0], len));
       }
       return out;
     }

@@ -455,3 +455,16 @@ pub fn tree_check_ids(handle: u32, count: u32) -> u32 {
         Ok(())
     }))
 }
+
+/// Brings the tree's own f32 world matrices (by id, `16 * capacity` floats) up to date for the
+/// anchor and writes their address into the output area; JS copies what it needs in one `set`.
+#[wasm_bindgen]
+#[must_use]
+pub fn tree_world_matrices(handle: u32, ax: f64, ay: f64, az: f64) -> u32 {
+    status(with(handle, |t| {
+        let m = t.tree.world_matrices(DVec3::new(ax, ay, az))?;
+        #[allow(clippy::cast_precision_loss)]
+        put64(0, &[m.as_ptr() as usize as f64]);
+        Ok(())
+    }))
+}

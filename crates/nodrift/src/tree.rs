@@ -199,6 +199,13 @@ pub struct TransformTree {
     first_dirty: usize,
     /// Every node is marked.
     all_dirty: bool,
+    // ---- world matrices in f32 by id, relative to `matrices_anchor` ----
+    /// Kept up to date by `update` (for the nodes it recomputes) once `matrices_live`.
+    matrices: Vec<f32>,
+    matrices_anchor: DVec3,
+    matrices_live: bool,
+    /// Some matrix written since the last full pass may hold a non-finite value.
+    matrices_bad: bool,
 }
 
 /// `Vec::with_capacity` that reports failure instead of aborting.
@@ -262,14 +269,18 @@ impl TransformTree {
             dirty: false,
             first_dirty: usize::MAX,
             all_dirty: false,
+            matrices: alloc(16 * n, 0.0)?,
+            matrices_anchor: DVec3::ZERO,
+            matrices_live: false,
+            matrices_bad: false,
         })
     }
 
-    /// The bytes a tree of `capacity` nodes allocates (about 200 per node).
+    /// The bytes a tree of `capacity` nodes allocates (about 250 per node).
     #[inline]
     #[must_use]
     pub const fn bytes_for(capacity: usize) -> usize {
-        let per_node = 8 * 3 + 4 * 4 + 4 * 3 + 4 + 4 + 4 + 4 + 96 + 1 + 1 + 4 + 8;
+        let per_node = 8 * 3 + 4 * 4 + 4 * 3 + 4 + 4 + 4 + 4 + 96 + 1 + 1 + 4 + 8 + 64;
         capacity.saturating_mul(per_node).saturating_add(128)
     }
 
@@ -627,10 +638,26 @@ impl TransformTree {
         let n = self.id_at.len();
         let (tr, ro, sc) = (&self.translations, &self.rotations, &self.scales);
         let world = &mut self.world[..=n];
+        // The f32 matrices, when kept: written in the same pass, while the world is at hand.
+        let mut cache = self
+            .matrices_live
+            .then_some((&mut self.matrices, self.matrices_anchor.to_array()));
+        let mut acc = Vec4::ZERO;
+        let mut put = |id: usize, w: &World| {
+            if let Some((m, a)) = &mut cache
+                && let Some(Ok(c)) = m
+                    .get_mut(16 * id..16 * id + 16)
+                    .map(<&mut [f32; 16]>::try_from)
+            {
+                acc += to_f32_matrix(w, *a, c);
+            }
+        };
         if self.all_dirty {
             for (i, (&id, &p)) in self.id_at.iter().zip(&self.parent_at).enumerate() {
                 let (done, rest) = world.split_at_mut(i + 1);
-                rest[0] = compose(&done[p as usize], id as usize, tr, ro, sc);
+                let w = compose(&done[p as usize], id as usize, tr, ro, sc);
+                rest[0] = w;
+                put(id as usize, &w);
             }
         } else {
             let flags = &mut self.flags[..=n];
@@ -640,14 +667,78 @@ impl TransformTree {
                 if flags[i + 1] | flags[p] != 0 {
                     flags[i + 1] = 1;
                     let (done, rest) = world.split_at_mut(i + 1);
-                    rest[0] = compose(&done[p], self.id_at[i] as usize, tr, ro, sc);
+                    let id = self.id_at[i] as usize;
+                    let w = compose(&done[p], id, tr, ro, sc);
+                    rest[0] = w;
+                    put(id, &w);
                 }
             }
+        }
+        if !acc.is_finite() {
+            self.matrices_bad = true;
         }
         self.flags.fill(0);
         self.dirty = false;
         self.all_dirty = false;
         self.first_dirty = usize::MAX;
+    }
+
+    /// All world matrices in `f32`, column-major, relative to `anchor`, indexed by id
+    /// (`16 * capacity` numbers; zeros for ids that are not nodes), brought up to date first.
+    ///
+    /// The tree keeps them: after the first call, [`TransformTree::update`] rewrites the
+    /// matrices of the nodes it recomputes in the same pass, so with the same anchor a call costs
+    /// only the nodes that changed. A different anchor rewrites all of them.
+    ///
+    /// # Errors
+    ///
+    /// [`Error::NonFinite`] (`anchor`); [`Error::OutOfRange`] (`world`) if a matrix does not fit
+    /// in `f32`.
+    pub fn world_matrices(&mut self, anchor: DVec3) -> Result<&[f32]> {
+        if !anchor.is_finite() {
+            return Err(Error::NonFinite { arg: "anchor" });
+        }
+        self.refresh_matrices(anchor)?;
+        Ok(&self.matrices)
+    }
+
+    /// Brings the kept matrices up to date for `anchor`.
+    #[inline(never)]
+    fn refresh_matrices(&mut self, anchor: DVec3) -> Result<()> {
+        if !self.matrices_live || anchor != self.matrices_anchor {
+            self.matrices_live = false;
+            self.update();
+            self.matrices_bad = true;
+            self.matrices_anchor = anchor;
+            self.matrices_live = true;
+        } else {
+            self.update();
+        }
+        if self.matrices_bad {
+            let a = anchor.to_array();
+            let mut acc = Vec4::ZERO;
+            for (m, &s) in self.matrices.chunks_exact_mut(16).zip(&self.slot_of) {
+                let world = if s == NONE {
+                    None
+                } else {
+                    self.world.get(s as usize + 1)
+                };
+                match (<&mut [f32; 16]>::try_from(m), world) {
+                    (Ok(m), Some(w)) => acc += to_f32_matrix(w, a, m),
+                    (Ok(m), None) => m.fill(0.0),
+                    (Err(_), _) => {}
+                }
+            }
+            self.matrices_bad = !acc.is_finite();
+        }
+        if self.matrices_bad {
+            Err(Error::OutOfRange {
+                arg: "world",
+                expected: "world matrices that fit in f32 (below about 3.4e38)",
+            })
+        } else {
+            Ok(())
+        }
     }
 
     /// The world transform of node `id` in `f64` (brought up to date first).
@@ -701,7 +792,7 @@ impl TransformTree {
             return Err(Error::NonFinite { arg: "anchor" });
         }
         let a = anchor.to_array();
-        let mut acc = 0.0_f32;
+        let mut acc = Vec4::ZERO;
         match ids {
             Some(ids) => {
                 if out.len() != 16 * ids.len() {
@@ -717,7 +808,9 @@ impl TransformTree {
                 self.update();
                 for (m, &id) in out.chunks_exact_mut(16).zip(ids) {
                     let s = self.slot_of[id as usize] as usize;
-                    acc += to_f32_matrix(&self.world[s + 1], a, m);
+                    if let Ok(m) = <&mut [f32; 16]>::try_from(m) {
+                        acc += to_f32_matrix(&self.world[s + 1], a, m);
+                    }
                 }
             }
             None => {
@@ -730,14 +823,9 @@ impl TransformTree {
                         given: out.len(),
                     });
                 }
-                self.update();
-                for (m, &s) in out.chunks_exact_mut(16).zip(&self.slot_of) {
-                    if s == NONE {
-                        m.fill(0.0);
-                    } else {
-                        acc += to_f32_matrix(&self.world[s as usize + 1], a, m);
-                    }
-                }
+                let r = self.refresh_matrices(anchor);
+                out.copy_from_slice(&self.matrices[..out.len()]);
+                return r;
             }
         }
         if acc.is_finite() {
@@ -861,6 +949,8 @@ impl TransformTree {
             } else {
                 self.slot_of[rid as usize] = NONE;
                 self.write_local(rid as usize, &NodeTrs::IDENTITY);
+                let m = 16 * rid as usize;
+                self.matrices[m..m + 16].fill(0.0);
                 self.free_ids.push(rid);
                 removed += 1;
             }
@@ -986,27 +1076,26 @@ fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> World {
     out
 }
 
-/// Writes `w` as an `f32` column-major matrix relative to `anchor`; returns a number that is
-/// finite exactly when every written value is.
+/// Writes `w` as an `f32` column-major matrix relative to `anchor`; returns four lanes that
+/// are all zero exactly when every written value is finite (each value times zero, summed in
+/// columns: independent lanes, no long chain of additions).
 #[inline(always)]
 #[allow(clippy::cast_possible_truncation)]
-fn to_f32_matrix(w: &World, anchor: [f64; 3], m: &mut [f32]) -> f32 {
-    let mut acc = 0.0_f32;
-    for j in 0..3 {
-        for i in 0..3 {
-            let v = w[3 * j + i] as f32;
-            m[4 * j + i] = v;
-            acc += v * 0.0;
-        }
-        m[4 * j + 3] = 0.0;
-    }
-    for i in 0..3 {
-        let v = (w[9 + i] - anchor[i]) as f32;
-        m[12 + i] = v;
-        acc += v * 0.0;
-    }
-    m[15] = 1.0;
-    acc
+fn to_f32_matrix(w: &World, anchor: [f64; 3], m: &mut [f32; 16]) -> Vec4 {
+    let c0 = Vec4::new(w[0] as f32, w[1] as f32, w[2] as f32, 0.0);
+    let c1 = Vec4::new(w[3] as f32, w[4] as f32, w[5] as f32, 0.0);
+    let c2 = Vec4::new(w[6] as f32, w[7] as f32, w[8] as f32, 0.0);
+    let c3 = Vec4::new(
+        (w[9] - anchor[0]) as f32,
+        (w[10] - anchor[1]) as f32,
+        (w[11] - anchor[2]) as f32,
+        1.0,
+    );
+    m[0..4].copy_from_slice(&c0.to_array());
+    m[4..8].copy_from_slice(&c1.to_array());
+    m[8..12].copy_from_slice(&c2.to_array());
+    m[12..16].copy_from_slice(&c3.to_array());
+    (c0 * 0.0 + c1 * 0.0) + (c2 * 0.0 + c3 * 0.0)
 }
 
 #[cfg(test)]

@@ -367,6 +367,31 @@ fn dirty_updates_equal_a_full_recompute() {
                     .all(|(a, b)| a.to_bits() == b.to_bits()),
                 "seed {seed} round {round}"
             );
+            // The kept matrices (all ids, incrementally updated) equal matrices computed
+            // directly from the world transforms (by ids), for this round's anchor too.
+            let anchor = DVec3::splat(f64::from(round % 4) * 1.5);
+            let ids: Vec<u32> = (0..t.id_limit()).filter(|&id| t.contains(id)).collect();
+            let mut direct = vec![0.0; 16 * ids.len()];
+            t.write_world_matrices(&mut direct, Some(&ids), anchor)
+                .unwrap();
+            let kept = t.world_matrices(anchor).unwrap().to_vec();
+            for (k, &id) in ids.iter().enumerate() {
+                let a = &kept[16 * id as usize..16 * id as usize + 16];
+                assert!(
+                    a.iter()
+                        .zip(&direct[16 * k..16 * k + 16])
+                        .all(|(x, y)| x.to_bits() == y.to_bits()),
+                    "seed {seed} round {round} id {id}"
+                );
+            }
+            for id in (0..t.capacity() as u32).filter(|&id| !t.contains(id)) {
+                assert!(
+                    kept[16 * id as usize..16 * id as usize + 16]
+                        .iter()
+                        .all(|&v| v == 0.0),
+                    "a free id has zeros"
+                );
+            }
             // And against the reference, so a wrong structure cannot pass by being self-consistent.
             let refs = reference_worlds(&t);
             for id in 0..t.id_limit() {
