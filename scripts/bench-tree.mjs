@@ -53,7 +53,7 @@ function parent() {
   const md = argv.includes("--markdown");
   const cpu = cpus()[0]?.model?.trim() ?? "unknown CPU";
   console.log(`${md ? "" : "bench-tree: "}${rows[0].nodes} nodes (branching ${BRANCHING}, ${LEVELS} levels), medians of ${FRAMES} frames, Node ${process.versions.node}, ${cpu}; times in µs\n`);
-  const head = ["scenario", "three.js updateMatrixWorld", "nodrift update + write (Float32Array)", "ratio", "nodrift update only", "update + write (F32Buffer)", "changes: three.js / nodrift", "whole frame ratio"];
+  const head = ["scenario", "three.js updateMatrixWorld", "nodrift update + write (Float32Array)", "ratio", "nodrift update() only", "nodrift write only, into an F32Buffer", "changes: three.js / nodrift", "whole frame ratio"];
   const body = rows.map((r) => [
     r.scenario, us(r.three), us(r.nodrift), x(r.three, r.nodrift), us(r.update), us(r.buffer), `${us(r.threeChanges)} / ${us(r.nodriftChanges)}`,
     x(r.three + r.threeChanges, r.nodrift + r.nodriftChanges),

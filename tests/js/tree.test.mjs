@@ -3,7 +3,10 @@
 // interop recipe (as the README shows it), and hostile use: wrong `this`, copies, bad ids,
 // lengths and values, getters that free the tree, views detached after free().
 import assert from "node:assert/strict";
+import { spawnSync } from "node:child_process";
+import { readFileSync } from "node:fs";
 import { test } from "node:test";
+import { fileURLToPath } from "node:url";
 import * as THREE from "three";
 import init, { F32Buffer, Quat, TransformPool, TransformTree, Trs, mulQuats } from "nodrift";
 import { maxDiff, randomQuat, rng } from "./helpers.mjs";
@@ -404,4 +407,68 @@ test("memory: a freed tree gives its memory back for the next one", () => {
   const size = memory.buffer.byteLength;
   for (let i = 0; i < 5; i++) new TransformTree(100_000).free();
   assert.equal(memory.buffer.byteLength, size, "no growth from trees that were freed");
+});
+
+test("the README's TransformTree recipe runs as written, and its matrices are three.js's", () => {
+  const readme = readFileSync(new URL("../../README.md", import.meta.url), "utf8");
+  const block = [...readme.matchAll(/```js\n([\s\S]*?)```/g)].map((m) => m[1]).find((b) => b.includes("new TransformTree("));
+  assert.ok(block, "the README has the TransformTree example");
+  const dist = fileURLToPath(new URL("../../dist/nodrift.js", import.meta.url));
+  // What the example leaves to the reader: a scene, an arm, changed rotations, a mesh, a camera.
+  const given = `
+    const scene = new THREE.Scene();
+    const nodes = [];
+    let seed = 5;
+    const rand = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 2 - 1;
+    const unit = () => new THREE.Quaternion(rand(), rand(), rand(), rand()).normalize();
+    for (let i = 0; i < 60; i++) {
+      const o = new THREE.Object3D();
+      o.position.set(rand() * 3, rand() * 3, rand() * 3);
+      o.quaternion.copy(unit());
+      o.scale.setScalar(1 + 0.5 * rand());
+      (i === 0 ? scene : nodes[Math.floor(Math.abs(rand()) * i)]).add(o);
+      nodes.push(o);
+    }
+    const arm = nodes[4];
+    const armQuaternion = unit();
+    const firstId = 10, count = 5;
+    const someRotations = new Float32Array(4 * count);
+    for (let k = 0; k < count; k++) someRotations.set(unit().toArray(), 4 * k);
+    const mesh = new THREE.InstancedMesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial(), 10_000);
+    const camera = { position: new THREE.Vector3(1, -2, 3) };
+  `;
+  // Then three.js itself, on a copy of the hierarchy with the same changes, is the reference.
+  const checks = `
+    const fail = (what) => { console.error(what); process.exit(1); };
+    const truth = new Map();
+    const reference = (o) => {
+      if (truth.has(o)) return truth.get(o);
+      const id = idOf.get(o);
+      const l = tree.getLocal(id);
+      const m = new THREE.Matrix4().compose(new THREE.Vector3(...l.translation), new THREE.Quaternion(l.rotation.x, l.rotation.y, l.rotation.z, l.rotation.w).normalize(), new THREE.Vector3(...l.scale));
+      const w = o.parent === scene ? m : reference(o.parent).clone().multiply(m);
+      truth.set(o, w);
+      return w;
+    };
+    const rel = (a, b) => { let s = 1, d = 0; for (const v of b) s = Math.max(s, Math.abs(v)); for (let k = 0; k < 16; k++) d = Math.max(d, Math.abs(a[k] - b[k]) / s); return d; };
+    if (Math.abs(tree.getLocal(idOf.get(arm)).rotation.x - Math.fround(armQuaternion.x)) > 0) fail("setRotation");
+    for (const [o, id] of idOf) {
+      const e = reference(o).elements;
+      if (rel(o.matrixWorld.elements, e) > 1e-6) fail("matrixWorld of node " + id);
+      const inst = mesh.instanceMatrix.array.subarray(16 * id, 16 * id + 16);
+      const shifted = Array.from(e);
+      shifted[12] -= 1; shifted[13] += 2; shifted[14] -= 3;
+      if (rel(inst, shifted) > 1e-6) fail("instance " + id);
+    }
+    scene.updateMatrixWorld();
+    for (const [o] of idOf) if (rel(o.matrixWorld.elements, reference(o).elements) > 1e-6) fail("three.js overwrote matrixWorld");
+    if (mesh.instanceMatrix.array[16 * 100] !== 0) fail("an id that is not a node has a zero matrix");
+    console.log("ok");
+  `;
+  const script = block
+    .replace(/from "nodrift";/, `from ${JSON.stringify(dist)};`)
+    .replace(/(await init\(\);[^\n]*\n)/, `$1${given}\n`) + checks;
+  const res = spawnSync(process.execPath, ["--input-type=module", "-e", script], { encoding: "utf8" });
+  assert.equal(res.status, 0, `${res.stderr}\n${res.stdout}`);
+  assert.match(res.stdout, /ok/);
 });
