@@ -158,7 +158,8 @@ fn world_matrices_match_an_f64_reference_within_1e6_relative() {
     assert!(worst64 <= 1e-12, "f64 world: {worst64:e} relative");
 }
 
-/// Scaled to stay near two seconds in a debug build: 200 full updates of a 10^4-node tree
+/// Scaled to stay near two seconds in a debug build (a tenth of that in the browser, where the
+/// debug wasm runs several times slower): 200 full updates of a 10^4-node tree
 /// (2 * 10^6 node updates, every local rewritten with the same values each time, through the
 /// setters and through the bulk views) and 10^6 updates of a 4-node chain, rather than the
 /// 10^6 updates of 10^4 nodes (10^10 node updates, hours) of the wording. Every update
@@ -171,7 +172,12 @@ fn same_locals_give_bit_identical_world_matrices_forever() {
     let (mut t, _) = random_tree(&mut rng, 10_000);
     let first = all_matrices(&mut t);
     let locals: Vec<NodeTrs> = (0..10_000).map(|id| t.local(id).unwrap()).collect();
-    for frame in 0..200 {
+    let frames = if cfg!(target_family = "wasm") {
+        20
+    } else {
+        200
+    };
+    for frame in 0..frames {
         if frame % 2 == 0 {
             for (id, l) in locals.iter().enumerate() {
                 t.set_rotation(id as u32, l.rotation).unwrap();
@@ -199,7 +205,11 @@ fn same_locals_give_bit_identical_world_matrices_forever() {
     let leaf = parent.unwrap();
     let q = chain.local(0).unwrap().rotation;
     let first = chain.world_matrix(leaf, DVec3::ZERO).unwrap();
-    let steps = 1_000_000;
+    let steps = if cfg!(target_family = "wasm") {
+        100_000
+    } else {
+        1_000_000
+    };
     for _ in 0..steps {
         chain.set_rotation(0, q).unwrap();
         chain.update();
@@ -303,7 +313,8 @@ fn large_world_with_an_anchor_is_exact_where_plain_f32_is_off_by_a_metre() {
 #[cfg_attr(not(target_family = "wasm"), test)]
 #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
 fn dirty_updates_equal_a_full_recompute() {
-    for seed in 0..40 {
+    let seeds = if cfg!(target_family = "wasm") { 8 } else { 40 };
+    for seed in 0..seeds {
         let mut rng = Rng::new(100 + seed);
         let (mut t, _) = random_tree(&mut rng, 300);
         t.update();
