@@ -15,8 +15,9 @@
 // - three.js: `scene.updateMatrixWorld()` (matrixAutoUpdate on, as three.js ships: it recomposes
 //   every local matrix and multiplies every world matrix in every call, changed or not).
 // - nodrift: `tree.update()` plus `tree.writeWorldMatrices(out)` of all 29,524 matrices into one
-//   plain `Float32Array` (the issue's measure), and on its own rows `update()` alone and the
-//   write into an `F32Buffer` (no copy out of wasm memory).
+//   plain `Float32Array` (the issue's measure), and in their own columns `update()` alone and
+//   `update()` plus `worldMatricesView()` (the tree's own matrices as a view of wasm memory, no
+//   copy; the same changes applied again before it, so it has the same work).
 // - Applying the changes is timed apart, for both: three.js `quaternion.set(...)` per changed
 //   node; nodrift one `localRotations.set(...)` and `markAllChanged()` (every rotation), or
 //   `setRotation(id, q)` per changed node (1 of 100). The "whole frame" columns add it.
@@ -53,9 +54,9 @@ function parent() {
   const md = argv.includes("--markdown");
   const cpu = cpus()[0]?.model?.trim() ?? "unknown CPU";
   console.log(`${md ? "" : "bench-tree: "}${rows[0].nodes} nodes (branching ${BRANCHING}, ${LEVELS} levels), medians of ${FRAMES} frames, Node ${process.versions.node}, ${cpu}; times in µs\n`);
-  const head = ["scenario", "three.js updateMatrixWorld", "nodrift update + write (Float32Array)", "ratio", "nodrift update() only", "nodrift write only, into an F32Buffer", "changes: three.js / nodrift", "whole frame ratio"];
+  const head = ["scenario", "three.js updateMatrixWorld", "nodrift update + write (Float32Array)", "ratio", "nodrift update() only", "nodrift update + worldMatricesView (no copy)", "changes: three.js / nodrift", "whole frame ratio"];
   const body = rows.map((r) => [
-    r.scenario, us(r.three), us(r.nodrift), x(r.three, r.nodrift), us(r.update), us(r.buffer), `${us(r.threeChanges)} / ${us(r.nodriftChanges)}`,
+    r.scenario, us(r.three), us(r.nodrift), x(r.three, r.nodrift), us(r.update), `${us(r.view)} (${x(r.three, r.view)})`, `${us(r.threeChanges)} / ${us(r.nodriftChanges)}`,
     x(r.three + r.threeChanges, r.nodrift + r.nodriftChanges),
   ]);
   if (md) {
@@ -107,7 +108,6 @@ async function child(scenario) {
   // Rotation sets to cycle through, made outside the timing.
   const sets = [quats(n), quats(n), quats(n)];
   const out = new Float32Array(16 * n);
-  const buffer = new nd.F32Buffer(16 * n);
 
   const changedIds = (frame) => {
     const ids = [];
@@ -146,7 +146,7 @@ async function child(scenario) {
   };
   // An unchanged update() takes nanoseconds: timed as the mean of 1000 calls.
   const reps = scenario === "unchanged" ? 1000 : 1;
-  const series = { three: [], nodrift: [], update: [], buffer: [], threeChanges: [], nodriftChanges: [] };
+  const series = { three: [], nodrift: [], update: [], view: [], threeChanges: [], nodriftChanges: [] };
 
   const check = () => {
     let worst = 0;
@@ -157,8 +157,8 @@ async function child(scenario) {
       for (let k = 0; k < 16; k++) worst = Math.max(worst, Math.abs(out[16 * i + k] - e[k]) / scale);
     }
     if (!(worst <= 1e-5)) throw new Error(`${scenario}: nodrift and three.js differ by ${worst} (relative)`);
-    const b = buffer.array;
-    for (let k = 0; k < 16 * n; k++) if (b[k] !== out[k]) throw new Error(`${scenario}: F32Buffer and Float32Array outputs differ at ${k}`);
+    const v = tree.worldMatricesView();
+    for (let k = 0; k < 16 * n; k++) if (v[k] !== out[k]) throw new Error(`${scenario}: worldMatricesView and writeWorldMatrices differ at ${k}`);
   };
 
   const frame = (f, record) => {
@@ -173,12 +173,13 @@ async function child(scenario) {
         // The issue's measure: update() and all world matrices written into one Float32Array.
         const t = time(() => tree.update().writeWorldMatrices(out));
         if (record) series.nodriftChanges.push(c), series.nodrift.push(t);
-        // Apart: update() alone (the same changes applied again, so it has the same work), and
-        // the write into an F32Buffer.
+        // Apart: update() alone, and update() with the view (no copy); the same changes applied
+        // again before each, so they have the same work.
         nodriftChange(f);
         const u = time(() => tree.update(), reps);
-        const w = time(() => tree.writeWorldMatrices(buffer));
-        if (record) series.update.push(u), series.buffer.push(w);
+        nodriftChange(f);
+        const w = time(() => tree.update().worldMatricesView());
+        if (record) series.update.push(u), series.view.push(w);
       },
     ];
     if (f % 2) steps.reverse();
@@ -195,6 +196,5 @@ async function child(scenario) {
   const result = { scenario, nodes: n };
   for (const [k, v] of Object.entries(series)) result[k] = median(v);
   tree.free();
-  buffer.free();
   console.log(JSON.stringify(result));
 }

@@ -253,6 +253,25 @@ test("reparent keeps the world with keepWorld and reports the residual; remove t
   tree.free();
 });
 
+test("worldMatricesView: the kept matrices without a copy, current after update(), rewritten for a new anchor", () => {
+  const tree = new TransformTree(4);
+  const a = tree.add(-1, [1e7, 2, 3]);
+  const b = tree.add(a, [1, 0, 0], Quat.fromAxisAngle(0, 0, 1, Math.PI / 2));
+  const v = tree.worldMatricesView([1e7, 0, 0]);
+  assert.equal(v.length, 64);
+  assert.equal(v.buffer, memory.buffer, "a view of wasm memory");
+  assert.deepEqual(Array.from(v.subarray(12, 16)), [0, 2, 3, 1]);
+  tree.setTranslation(b, 0, 5, 0).update();
+  assert.deepEqual(Array.from(v.subarray(28, 32)), [0, 7, 3, 1], "update() rewrote the changed matrix in place");
+  assert.deepEqual(v.subarray(16, 32), tree.writeWorldMatrices(new Float32Array(16), [b], [1e7, 0, 0]));
+  const w = tree.worldMatricesView();
+  assert.equal(w[12], 1e7, "a new anchor rewrites all");
+  assert.ok(v.subarray(32).every((x) => x === 0), "zeros for ids that are not nodes");
+  throwsLike(() => tree.worldMatricesView([0, NaN, 0]), Error, "NON_FINITE", /^TransformTree\.worldMatricesView: `anchor\[1\]` contains NaN/);
+  tree.free();
+  assert.equal(w.length, 0, "detached by free()");
+});
+
 test("writeWorldMatrices into an F32Buffer, with ids in chunks larger than the capacity, and anchors", () => {
   const tree = new TransformTree(3);
   const a = tree.add(-1, [1, 2, 3]);
@@ -350,7 +369,7 @@ test("misuse: wrong `this`, copies and use after free; free detaches the views",
   const fakes = [Object.assign(Object.create(TransformTree.prototype), tree), Object.create(TransformTree.prototype), new Proxy(tree, {}), { ...tree }, new TransformPool(1)];
   const args = { add: [-1], remove: [0], has: [0], parentOf: [0], setLocal: [0, [0, 0, 0], Quat.identity(), [1, 1, 1]], setTranslation: [0, 1, 2, 3],
     setRotation: [0, Quat.identity()], setScale: [0, 1, 1, 1], getLocal: [0], markChanged: [0], worldMatrix: [0], worldPosition: [0], worldTrs: [0],
-    tryWorldTrs: [0], writeWorldMatrices: [new Float32Array(64)], reparent: [0, -1] };
+    tryWorldTrs: [0], writeWorldMatrices: [new Float32Array(64)], worldMatricesView: [], reparent: [0, -1] };
   const keys = [...Object.getOwnPropertyNames(TransformTree.prototype), ...Object.getOwnPropertySymbols(TransformTree.prototype)].filter((k) => k !== "constructor");
   assert.ok(keys.length >= 25, `${keys.length}`);
   for (const fake of fakes) {

@@ -148,6 +148,8 @@ const wt: NodeTrs = tree.worldTrs(tip);
 const wt2: NodeTrs | null = tree.tryWorldTrs(tip);
 const instances: Float32Array = tree.writeWorldMatrices(new Float32Array(16 * tree.capacity), null, wp);
 const some: F32Buffer = tree.writeWorldMatrices(new F32Buffer(32), [root, tip], [1e7, 0, 0]);
+const kept: Float32Array = tree.worldMatricesView(wp);
+const keptLen: number = kept.length + tree.worldMatricesView().length;
 const ro: ReparentOptions = { keepWorld: true };
 const treeResidual: number = tree.reparent(tip, root, ro) + tree.reparent(tip, -1);
 const parentOfTip: number = tree.parentOf(tip);
@@ -177,5 +179,5 @@ export {
   memory, ready, angles, v1, v2, axis, angle, len, inPlace, raw, d, flags, withThree, arr, into, json, s, scale, inv,
   product, productOut, invTrs, inv2, mm, p, dir, mid, back, eq, residual, sc, oe, qs, views, frames, source,
   fromArr, aa1, aa2, m3, m4, arc, look, sq, tan, bufLen,
-  treeViews, wm, wt, wt2, instances, treeResidual, parentOfTip, isNode, treeTrs, removed,
+  treeViews, wm, wt, wt2, instances, keptLen, treeResidual, parentOfTip, isNode, treeTrs, removed,
 };

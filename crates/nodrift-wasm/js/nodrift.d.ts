@@ -587,6 +587,13 @@ export class TransformTree {
    * `anchor` is subtracted from every translation in f64 before rounding.
    */
   writeWorldMatrices<T extends Float32Array | F32Buffer>(out: T, ids?: ArrayLike<number> | null, anchor?: Vec3Like | null): T;
+  /**
+   * The tree's own f32 world matrices relative to `anchor`, brought up to date, as a view of wasm
+   * memory (`16 * capacity` floats, node `id` at `16 * id`, zeros for ids that are not nodes): no
+   * copy. Kept current by `update()` for the same anchor. Read it again after calls into nodrift;
+   * do not write it.
+   */
+  worldMatricesView(anchor?: Vec3Like | null): Float32Array;
   /** Moves node `id` under `newParent` (-1 / null: a root); returns the residual of `keepWorld` (0 without). */
   reparent(id: number, newParent: number | null, options?: ReparentOptions): number;
   /** Frees the tree's memory; harmless twice. */

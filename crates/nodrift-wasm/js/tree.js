@@ -99,6 +99,8 @@ export class TransformTree {
   #ptrs = null;
   #buffer = null;
   #views = null;
+  #kept = null;
+  #keptPtr = 0;
 
   /** An empty tree with room for `capacity` nodes (an integer from 0 to 2^22). */
   constructor(capacity) {
@@ -451,6 +453,30 @@ export class TransformTree {
   }
 
   /**
+   * The tree's own f32 world matrices, relative to `anchor` (default the origin), brought up to
+   * date: a Float32Array **view of wasm memory**, `16 * capacity` floats, node `id`'s matrix at
+   * `16 * id` (zeros for ids that are not nodes). No copy: the fastest way to read every
+   * matrix. `update()` keeps it current for the same anchor (only the recomputed nodes'
+   * matrices are rewritten), a new anchor rewrites all. Read it again after calls into
+   * nodrift (memory growth detaches views, as for `TransformPool.matrices`); do not write it.
+   */
+  worldMatricesView(anchor = undefined) {
+    const F = "TransformTree.worldMatricesView";
+    TransformTree.#live(this, F);
+    const a = anchor === undefined || anchor === null ? [0, 0, 0] : finite3(F, "anchor", numbers(F, "anchor", anchor, 3));
+    const h = TransformTree.#live(this, F);
+    const o = O();
+    if (raw.tree_world_matrices(h, a[0], a[1], a[2]) !== 0) throw fail(F);
+    const ptr = o[0];
+    const buffer = wasmMemory().buffer;
+    if (this.#kept === null || this.#kept.buffer !== buffer || this.#keptPtr !== ptr) {
+      this.#kept = new F32(buffer, ptr, 16 * this.#cap);
+      this.#keptPtr = ptr;
+    }
+    return this.#kept;
+  }
+
+  /**
    * Moves node `id` (with its subtree) under `newParent` (a node id, or -1 for a root). With
    * `{ keepWorld: true }` the local transform is solved so the world transform stays; returns
    * the residual, how much of the local 3x3 no TRS could keep (rounding-sized normally; larger
@@ -486,6 +512,7 @@ export class TransformTree {
       this.#h = 0;
       this.#views = null;
       this.#buffer = null;
+      this.#kept = null;
       treeRegistry.unregister(this);
       freeTree(h);
     }
