@@ -344,6 +344,7 @@ test("misuse: bad ids, lengths, values and options throw Errors naming the argum
     [() => tree.writeWorldMatrices(new Float32Array(16), 7), TypeError, undefined, /`ids` must be an array of node ids/],
     [() => tree.markChanged(1, 2), Error, "OUT_OF_RANGE", /^TransformTree\.markChanged: `count` is out of range: expected first \+ count at most the tree's capacity$/],
     [() => tree.markChanged(-1), RangeError, "OUT_OF_RANGE", /`first` must be an integer/],
+    [() => tree.markChanged(2 ** 32 - 1, 2 ** 32 - 1), Error, "OUT_OF_RANGE", /`count` is out of range/],
     [() => tree.reparent(a, -1, { keepworld: true }), Error, undefined, /unknown option `keepworld` \(known: keepWorld\)/],
     [() => tree.reparent(a, -1, { keepWorld: 1 }), TypeError, undefined, /`options\.keepWorld` must be a boolean, got 1/],
     [() => tree.reparent(a, a), Error, "OUT_OF_RANGE", /`parent` is out of range/],

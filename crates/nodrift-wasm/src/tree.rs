@@ -359,13 +359,12 @@ pub fn tree_write_matrices(handle: u32, by_ids: u32, count: u32, ax: f64, ay: f6
             ids,
         } = t;
         let n = count as usize;
-        let out = matrices
-            .get_mut()
-            .get_mut(..16 * n)
-            .ok_or(nodrift::Error::OutOfRange {
+        let out = matrices.get_mut().get_mut(..n.saturating_mul(16)).ok_or(
+            nodrift::Error::OutOfRange {
                 arg: "count",
                 expected: "at most the tree's capacity",
-            })?;
+            },
+        )?;
         let ids = if by_ids == 0 {
             None
         } else {
@@ -395,7 +394,8 @@ pub fn tree_write_matrices_to_buffer(
 ) -> u32 {
     status(with(handle, |t| {
         let n = count as usize;
-        let at = 16 * offset as usize;
+        let at = (offset as usize).saturating_mul(16);
+        let end = at.saturating_add(n.saturating_mul(16));
         let ids = if by_ids == 0 {
             None
         } else {
@@ -406,13 +406,11 @@ pub fn tree_write_matrices_to_buffer(
         };
         with_buffer_mut(buffer, |b| {
             let len = b.len();
-            let out = b
-                .get_mut(at..at + 16 * n)
-                .ok_or(nodrift::Error::WrongLength {
-                    arg: "out",
-                    expected: at + 16 * n,
-                    given: len,
-                })?;
+            let out = b.get_mut(at..end).ok_or(nodrift::Error::WrongLength {
+                arg: "out",
+                expected: end,
+                given: len,
+            })?;
             t.tree
                 .write_world_matrices(out, ids, DVec3::new(ax, ay, az))
         })

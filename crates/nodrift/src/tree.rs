@@ -540,7 +540,11 @@ impl TransformTree {
     ///   `localTranslations`, `localRotations` or `localScales` for a bad value; see
     ///   [`TransformTree::first_bad_local`] for which node.
     pub fn mark_changed(&mut self, first: u32, count: u32) -> Result<()> {
-        let (a, b) = (first as usize, first as usize + count as usize);
+        // Saturating: on 32-bit targets (wasm32) the sum of two u32 can overflow usize.
+        let (a, b) = (
+            first as usize,
+            (first as usize).saturating_add(count as usize),
+        );
         if b > self.capacity {
             return Err(Error::OutOfRange {
                 arg: "count",
@@ -576,7 +580,9 @@ impl TransformTree {
     /// [`TransformTree::mark_changed`], and its error.
     #[must_use]
     pub fn first_bad_local(&self, first: u32, count: u32) -> Option<(u32, Error)> {
-        let b = (first as usize + count as usize).min(self.capacity);
+        let b = (first as usize)
+            .saturating_add(count as usize)
+            .min(self.capacity);
         self.check_range((first as usize).min(b), b).err()
     }
 
@@ -795,10 +801,10 @@ impl TransformTree {
         let mut acc = Vec4::ZERO;
         match ids {
             Some(ids) => {
-                if out.len() != 16 * ids.len() {
+                if out.len() != ids.len().saturating_mul(16) {
                     return Err(Error::WrongLength {
                         arg: "out",
-                        expected: 16 * ids.len(),
+                        expected: ids.len().saturating_mul(16),
                         given: out.len(),
                     });
                 }
