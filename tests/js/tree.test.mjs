@@ -292,6 +292,17 @@ test("writeWorldMatrices into an F32Buffer, with ids in chunks larger than the c
   buf.free();
   all.free();
   tree.free();
+  // More ids than one chunk (4096) on a large tree: the same as one id at a time.
+  const big = new TransformTree(5000);
+  for (let i = 0; i < 5000; i++) big.add(i === 0 ? -1 : Math.floor((i - 1) / 2), [i % 7, 1, 0], Quat.fromAxisAngle(0, 1, 0, i * 0.01));
+  const many = Uint32Array.from({ length: 9000 }, (_, k) => (k * 7919) % 5000);
+  const got = big.writeWorldMatrices(new Float32Array(16 * many.length), many);
+  for (const k of [0, 4095, 4096, 8999]) assert.deepEqual(got.subarray(16 * k, 16 * k + 16), big.worldMatrix(many[k]));
+  many[8000] = 5000;
+  const keep = new Float32Array(16 * many.length).fill(3);
+  throwsLike(() => big.writeWorldMatrices(keep, many), Error, "UNKNOWN_NODE", /`ids` 5000 is not a node/);
+  assert.ok(keep.every((v) => v === 3), "nothing written when an id in a later chunk is bad");
+  big.free();
 });
 
 /** Asserts that `fn` throws `type` (never a wasm trap) with `code`, matching `pattern`. */

@@ -17,6 +17,8 @@ import { O, describe, fail, wasmMemory } from "./wasm.js";
 
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 const MAX_TREE = 2 ** 22;
+/** Ids per chunk of `writeWorldMatrices(out, ids)` (IDS_CHUNK in src/tree.rs). */
+const IDS_CHUNK = 4096;
 const U32 = Uint32Array;
 const F64 = Float64Array;
 
@@ -134,7 +136,7 @@ export class TransformTree {
     const buffer = wasmMemory().buffer;
     if (self.#buffer !== buffer) {
       const n = self.#cap;
-      const room = Math.max(n, 1);
+      const room = Math.min(Math.max(n, 1), IDS_CHUNK);
       const p = self.#ptrs;
       self.#views = [new F64(buffer, p[0], 3 * n), new F32(buffer, p[1], 4 * n), new F32(buffer, p[2], 3 * n), new F32(buffer, p[3], 16 * room), new U32(buffer, p[4], room)];
       self.#buffer = buffer;
@@ -429,7 +431,7 @@ export class TransformTree {
     }
     const m = taLength.call(list);
     if (len !== 16 * m) throw wrong(16 * m);
-    const room = Math.max(cap, 1);
+    const room = Math.min(Math.max(cap, 1), IDS_CHUNK);
     const v = TransformTree.#v(this);
     if (m > room) {
       // More ids than fit in one chunk: all are checked before anything is written.

@@ -4,7 +4,7 @@
 //! views directly (translations as a `Float64Array`, rotations and scales as `Float32Array`s);
 //! world matrices are written either into an area of the tree (which JS copies into a
 //! `Float32Array` in one `set`) or straight into an `F32Buffer`. Ids for `writeWorldMatrices`
-//! arrive through an id area of the tree, a chunk of at most `capacity` at a time.
+//! arrive through an id area of the tree, a chunk of at most [`IDS_CHUNK`] at a time.
 
 use core::cell::RefCell;
 
@@ -16,11 +16,15 @@ use crate::buffer::{Aligned, with_buffer_mut};
 use crate::io::{fail, put64, status};
 use crate::slab::Slab;
 
+/// Matrices per chunk of `writeWorldMatrices(out, ids)`: the id and matrix areas hold this
+/// many (or `capacity`, if smaller, and at least 1), not one per node.
+pub const IDS_CHUNK: usize = 4096;
+
 struct Tree {
     tree: TransformTree,
-    /// `16 * max(capacity, 1)` floats for world matrices on their way to a JS array.
+    /// `16 * room` floats for world matrices on their way to a JS array (`room` as for `ids`).
     matrices: Aligned,
-    /// `max(capacity, 1)` ids for `writeWorldMatrices(out, ids)`.
+    /// `room = capacity.clamp(1, IDS_CHUNK)` ids for `writeWorldMatrices(out, ids)`.
     ids: Vec<u32>,
 }
 
@@ -44,7 +48,7 @@ fn with<R>(h: u32, f: impl FnOnce(&mut Tree) -> nodrift::Result<R>) -> nodrift::
 pub fn tree_new(capacity: u32) -> u32 {
     let make = || -> nodrift::Result<Tree> {
         let tree = TransformTree::new(capacity as usize)?;
-        let room = (capacity as usize).max(1);
+        let room = (capacity as usize).clamp(1, IDS_CHUNK);
         let mut ids = Vec::new();
         ids.try_reserve_exact(room)
             .map_err(|_| nodrift::Error::OutOfMemory { bytes: 4 * room })?;
@@ -68,9 +72,9 @@ pub fn tree_new(capacity: u32) -> u32 {
 #[wasm_bindgen]
 #[must_use]
 pub fn tree_bytes(capacity: u32) -> f64 {
+    let room = (capacity as usize).clamp(1, IDS_CHUNK);
     #[allow(clippy::cast_precision_loss)]
-    let b =
-        TransformTree::bytes_for(capacity as usize).saturating_add(68 * capacity as usize) as f64;
+    let b = TransformTree::bytes_for(capacity as usize).saturating_add(68 * room) as f64;
     b
 }
 
