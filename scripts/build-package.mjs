@@ -4,9 +4,10 @@
 //      (with `-C target-feature=+simd128`: glam's SIMD128 backend; see SIMD below)
 //   2. wasm-bindgen --target web, into a staging folder
 //   3. wasm-opt -Oz (npm binaryen)
-//   4. dist/nodrift_bg.js     the wasm-bindgen glue, unchanged: the private, low-level surface
+//   4. dist/nodrift_bg.js     the wasm-bindgen glue: the private, low-level surface
 //      dist/*.js              the public API, hand-written (crates/nodrift-wasm/js): nodrift.js
-//                             is the entry point, the others its modules
+//                             is the entry point, the others its modules (both without their
+//                             comments: TypeScript's transpiler, `removeComments`, nothing else)
 //      dist/nodrift.d.ts      the hand-written types (crates/nodrift-wasm/js/nodrift.d.ts)
 //      dist/nodrift_bg.wasm   the module
 //
@@ -82,14 +83,21 @@ run("wasm-bindgen", ["--target", "web", "--out-dir", stage, "--out-name", "nodri
 // 3. wasm-opt (npm binaryen).
 wasmOpt(join(stage, "nodrift_bg.wasm"), join(stage, "nodrift_bg.opt.wasm"), ["-Oz", "--strip-debug", "--strip-producers", "--strip-target-features"], { simd });
 
-// 4. Assemble dist/: the generated glue as it is (private: nothing outside the JS layer
-// imports it), the hand-written JS layer and its hand-written types, and the module.
+// 4. Assemble dist/: the generated glue (private: nothing outside the JS layer imports it),
+// the hand-written JS layer, its hand-written types, and the module. The JS goes through
+// TypeScript's transpiler with `removeComments` and nothing else: the same code, readable,
+// without the comments (they are the source's, in crates/nodrift-wasm/js/; the types keep the
+// API docs for editors). That is 15 KiB gzip less to download, 40 % of the JS.
+const ts = (await import("typescript")).default;
+const uncommented = (src, fileName) => ts.transpileModule(src, {
+  fileName,
+  compilerOptions: { target: ts.ScriptTarget.ESNext, module: ts.ModuleKind.ESNext, allowJs: true, removeComments: true },
+}).outputText;
 rmSync(dist, { recursive: true, force: true });
 mkdirSync(dist, { recursive: true });
-copyFileSync(join(stage, "nodrift.js"), join(dist, "nodrift_bg.js"));
-for (const f of readdirSync(jsSrc)) {
-  if (f.endsWith(".js") || f.endsWith(".d.ts")) copyFileSync(join(jsSrc, f), join(dist, f));
-}
+const js = [[join(stage, "nodrift.js"), "nodrift_bg.js"], ...readdirSync(jsSrc).filter((f) => f.endsWith(".js")).map((f) => [join(jsSrc, f), f])];
+for (const [from, to] of js) writeFileSync(join(dist, to), uncommented(readFileSync(from, "utf8"), to));
+for (const f of readdirSync(jsSrc).filter((f) => f.endsWith(".d.ts"))) copyFileSync(join(jsSrc, f), join(dist, f));
 copyFileSync(join(stage, "nodrift_bg.opt.wasm"), join(dist, "nodrift_bg.wasm"));
 writeFileSync(stamp, flavour);
 

@@ -1108,8 +1108,7 @@ fn to_f32_matrix(w: &World, anchor: [f64; 3], m: &mut [f32; 16]) -> Vec4 {
 mod tests {
     use super::*;
 
-    #[cfg_attr(not(target_family = "wasm"), test)]
-    #[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+    #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
     fn ids_are_reused_and_errors_name_the_argument() {
         let mut t = TransformTree::new(3).unwrap_or_else(|e| panic!("{e}"));
         let a = t

@@ -133,8 +133,7 @@ fn all_matrices(t: &mut TransformTree) -> Vec<f32> {
     out
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn world_matrices_match_an_f64_reference_within_1e6_relative() {
     let mut rng = Rng::new(11);
     let (mut t, _) = random_tree(&mut rng, 2000);
@@ -165,8 +164,7 @@ fn world_matrices_match_an_f64_reference_within_1e6_relative() {
 /// 10^6 updates of 10^4 nodes (10^10 node updates, hours) of the wording. Every update
 /// recomputes from the locals and nothing is carried from one frame to the next, so the count
 /// cannot matter; the test shows that it does not.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn same_locals_give_bit_identical_world_matrices_forever() {
     let mut rng = Rng::new(5);
     let (mut t, _) = random_tree(&mut rng, 10_000);
@@ -221,8 +219,7 @@ fn same_locals_give_bit_identical_world_matrices_forever() {
     );
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn set_rotation_leaves_every_scale_exact() {
     let mut t = TransformTree::new(3).unwrap();
     let s = [Vec3::splat(1.7), Vec3::splat(0.3), Vec3::splat(2.9)];
@@ -263,8 +260,7 @@ fn set_rotation_leaves_every_scale_exact() {
 /// A satellite chain 10^7 m from the origin, drawn relative to a camera 30 m away: the anchored
 /// matrices are within 1e-4 m of the f64 truth; the plain f32 path (f32 world matrices, the
 /// camera subtracted in f32) is off by about a metre.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn large_world_with_an_anchor_is_exact_where_plain_f32_is_off_by_a_metre() {
     let mut rng = Rng::new(3);
     let mut t = TransformTree::new(8).unwrap();
@@ -310,8 +306,7 @@ fn large_world_with_an_anchor_is_exact_where_plain_f32_is_off_by_a_metre() {
 
 /// Random edits (setters, bulk writes with `mark_changed`, adds, removes, reparents), each
 /// followed by `update`: always bit-identical to recomputing every node.
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn dirty_updates_equal_a_full_recompute() {
     let seeds = if cfg!(target_family = "wasm") { 8 } else { 40 };
     for seed in 0..seeds {
@@ -422,8 +417,7 @@ fn dirty_updates_equal_a_full_recompute() {
     }
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn an_unchanged_update_does_nothing() {
     let mut rng = Rng::new(9);
     let (mut t, _) = random_tree(&mut rng, 100);
@@ -436,8 +430,7 @@ fn an_unchanged_update_does_nothing() {
     assert!(!t.needs_update());
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn reparent_keeps_the_world_and_reports_the_shear_it_cannot_keep() {
     let mut t = TransformTree::new(8).unwrap();
     let uniform = t
@@ -522,8 +515,7 @@ fn reparent_keeps_the_world_and_reports_the_shear_it_cannot_keep() {
     assert_eq!(t.parent(child).unwrap(), None);
 }
 
-#[cfg_attr(not(target_family = "wasm"), test)]
-#[cfg_attr(target_family = "wasm", wasm_bindgen_test::wasm_bindgen_test)]
+#[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn errors_are_returned_never_panics() {
     assert!(matches!(
         TransformTree::new(usize::MAX),

@@ -341,22 +341,38 @@ const IDENTITY4: [f32; 16] = [
 
 /// `out[i] = f(a[i], b[i])` for quaternions, four at a time.
 #[inline(always)]
-fn quat_pairs(a: &[f32], b: &[f32], out: &mut [f32], f: impl Fn(Quat4, Quat4) -> Quat4) {
+fn quat_pairs<F: Fn(Quat4, Quat4) -> Quat4>(a: &[f32], b: &[f32], out: &mut [f32], f: F) {
     let (a4, a1) = a.as_chunks::<16>();
     let (b4, b1) = b.as_chunks::<16>();
     let (o4, o1) = out.as_chunks_mut::<16>();
+    quat_groups(a4, b4, o4, &f);
+    if !o1.is_empty() {
+        let mut o = [[0.0; 16]];
+        quat_groups(
+            &[padded(a1, IDENTITY4)],
+            &[padded(b1, IDENTITY4)],
+            &mut o,
+            &f,
+        );
+        o1.copy_from_slice(&o[0][..o1.len()]);
+    }
+}
+
+/// The loop of [`quat_pairs`], out of line: one copy of the SIMD code for the body and the
+/// padded tail (the package's size budget), called once for each.
+#[inline(never)]
+fn quat_groups<F: Fn(Quat4, Quat4) -> Quat4>(
+    a: &[[f32; 16]],
+    b: &[[f32; 16]],
+    o: &mut [[f32; 16]],
+    f: &F,
+) {
     let mut lines = 0;
-    for g in 0..o4.len() {
-        lines |= ahead(a4, g) | ahead(b4, g) | ahead(o4, g);
-        lanes::store4(f(lanes::load4(&a4[g]), lanes::load4(&b4[g])), &mut o4[g]);
+    for g in 0..o.len() {
+        lines |= ahead(a, g) | ahead(b, g) | ahead(o, g);
+        lanes::store4(f(lanes::load4(&a[g]), lanes::load4(&b[g])), &mut o[g]);
     }
     core::hint::black_box(lines);
-    if !o1.is_empty() {
-        let (a, b) = (padded(a1, IDENTITY4), padded(b1, IDENTITY4));
-        let mut o = [0.0; 16];
-        lanes::store4(f(lanes::load4(&a), lanes::load4(&b)), &mut o);
-        o1.copy_from_slice(&o[..o1.len()]);
-    }
 }
 
 /// `a * b` of column-major 4x4 arrays.
@@ -370,6 +386,22 @@ fn mat4_mul(a: &[f32; 16], b: &[f32; 16]) -> [f32; 16] {
         }
     }
     o
+}
+
+/// The loop of [`compose_trs`] (out of line, as [`quat_groups`]).
+#[inline(never)]
+fn compose_groups(t: &[[f32; 12]], r: &[[f32; 16]], s: &[[f32; 12]], m: &mut [[f32; 64]]) {
+    let mut lines = 0;
+    for g in 0..m.len() {
+        lines |= ahead(t, g) | ahead(r, g) | ahead(s, g) | ahead(m, g);
+        soa::compose(
+            lanes::load3(&t[g]),
+            lanes::load4(&r[g]),
+            lanes::load3(&s[g]),
+            &mut m[g],
+        );
+    }
+    core::hint::black_box(lines);
 }
 
 /// Composes `n` transforms from translation, rotation and scale into column-major 4x4
@@ -395,26 +427,16 @@ pub fn compose_trs(
     let (r4, r1) = rotations.as_chunks::<16>();
     let (s4, s1) = scales.as_chunks::<12>();
     let (m4, m1) = out.as_chunks_mut::<64>();
-    let mut lines = 0;
-    for g in 0..m4.len() {
-        lines |= ahead(t4, g) | ahead(r4, g) | ahead(s4, g) | ahead(m4, g);
-        soa::compose(
-            lanes::load3(&t4[g]),
-            lanes::load4(&r4[g]),
-            lanes::load3(&s4[g]),
-            &mut m4[g],
-        );
-    }
-    core::hint::black_box(lines);
+    compose_groups(t4, r4, s4, m4);
     if !m1.is_empty() {
         let (t, r, s) = (
             padded(t1, [0.0; 12]),
             padded(r1, IDENTITY4),
             padded(s1, [1.0; 12]),
         );
-        let mut m = [0.0; 64];
-        soa::compose(lanes::load3(&t), lanes::load4(&r), lanes::load3(&s), &mut m);
-        m1.copy_from_slice(&m[..m1.len()]);
+        let mut m = [[0.0; 64]];
+        compose_groups(&[t], &[r], &[s], &mut m);
+        m1.copy_from_slice(&m[0][..m1.len()]);
     }
     Ok(())
 }
@@ -514,6 +536,72 @@ pub fn slerp_quats_each(a: &[f32], b: &[f32], t: &[f32], out: &mut [f32]) -> Res
     slerp::run(a, b, slerp::Param::Each(t), out)
 }
 
+/// The loop of [`transform_points`] (out of line, as [`quat_groups`]); `PROJECT` divides by
+/// `w`.
+#[inline(never)]
+fn transform_groups<const PROJECT: bool>(m: &[F32x4; 16], p: &[[f32; 12]], o: &mut [[f32; 12]]) {
+    let mut lines = 0;
+    for g in 0..o.len() {
+        lines |= ahead(p, g) | ahead(o, g);
+        lanes::store3(
+            soa::transform_point(m, lanes::load3(&p[g]), PROJECT),
+            &mut o[g],
+        );
+    }
+    core::hint::black_box(lines);
+}
+
+/// The loop of [`rotate_vec3s`] (out of line, as [`quat_groups`]).
+#[inline(never)]
+fn rotate_groups(r: &[[f32; 16]], v: &[[f32; 12]], o: &mut [[f32; 12]]) {
+    let mut lines = 0;
+    for g in 0..o.len() {
+        lines |= ahead(r, g) | ahead(v, g) | ahead(o, g);
+        lanes::store3(
+            soa::rotate(lanes::load4(&r[g]), lanes::load3(&v[g])),
+            &mut o[g],
+        );
+    }
+    core::hint::black_box(lines);
+}
+
+/// The loop of [`from_euler`] (out of line, as [`quat_groups`]).
+#[inline(never)]
+fn from_euler_groups(order: EulerOrder, a: &[[f32; 12]], o: &mut [[f32; 16]]) {
+    let mut lines = 0;
+    for g in 0..o.len() {
+        lines |= ahead(a, g) | ahead(o, g);
+        euler::four(order, &a[g], &mut o[g]);
+    }
+    core::hint::black_box(lines);
+}
+
+/// The loop of [`to_euler`] (out of line, as [`quat_groups`]): the first `used` elements of
+/// each group are real. Lanes the kernel cannot take are converted per element, which also
+/// reports the error of the first invalid quaternion.
+#[inline(never)]
+fn to_euler_groups(
+    order: EulerOrder,
+    q: &[[f32; 16]],
+    o: &mut [[f32; 12]],
+    used: usize,
+) -> Result<()> {
+    let mut lines = 0;
+    for g in 0..o.len() {
+        lines |= ahead(q, g) | ahead(o, g);
+        let left = euler::to_four(order, &q[g], &mut o[g]);
+        if left.contains(&true) {
+            let (q, _) = q[g].as_chunks::<4>();
+            let (o, _) = o[g].as_chunks_mut::<3>();
+            for k in (0..used).filter(|&k| left[k]) {
+                o[k] = crate::euler::to_euler(order, quat(&q[k]))?;
+            }
+        }
+    }
+    core::hint::black_box(lines);
+    Ok(())
+}
+
 /// Transforms `n` points by one column-major 4x4 matrix: `out[i] = M points[i]` with
 /// `w = 1`. When the bottom row of `M` is `0 0 0 1` (an affine transform) this is exactly
 /// [`glam::Mat4::transform_point3`]; otherwise the result is divided by `w`, as
@@ -534,30 +622,18 @@ pub fn transform_points(matrix: &[f32], points: &[f32], out: &mut [f32]) -> Resu
     let (p4, p1) = points.as_chunks::<12>();
     let (o4, o1) = out.as_chunks_mut::<12>();
     // Two loops, so that the affine one has no division.
-    let mut lines = 0;
-    if project {
-        for g in 0..o4.len() {
-            lines |= ahead(p4, g) | ahead(o4, g);
-            lanes::store3(
-                soa::transform_point(&m, lanes::load3(&p4[g]), true),
-                &mut o4[g],
-            );
+    let run = |p: &[[f32; 12]], o: &mut [[f32; 12]]| {
+        if project {
+            transform_groups::<true>(&m, p, o);
+        } else {
+            transform_groups::<false>(&m, p, o);
         }
-    } else {
-        for g in 0..o4.len() {
-            lines |= ahead(p4, g) | ahead(o4, g);
-            lanes::store3(
-                soa::transform_point(&m, lanes::load3(&p4[g]), false),
-                &mut o4[g],
-            );
-        }
-    }
-    core::hint::black_box(lines);
+    };
+    run(p4, o4);
     if !o1.is_empty() {
-        let mut o = [0.0; 12];
-        let p = lanes::load3(&padded(p1, [0.0; 12]));
-        lanes::store3(soa::transform_point(&m, p, project), &mut o);
-        o1.copy_from_slice(&o[..o1.len()]);
+        let mut o = [[0.0; 12]];
+        run(&[padded(p1, [0.0; 12])], &mut o);
+        o1.copy_from_slice(&o[0][..o1.len()]);
     }
     Ok(())
 }
@@ -574,20 +650,11 @@ pub fn rotate_vec3s(rotations: &[f32], vectors: &[f32], out: &mut [f32]) -> Resu
     let (r4, r1) = rotations.as_chunks::<16>();
     let (v4, v1) = vectors.as_chunks::<12>();
     let (o4, o1) = out.as_chunks_mut::<12>();
-    let mut lines = 0;
-    for g in 0..o4.len() {
-        lines |= ahead(r4, g) | ahead(v4, g) | ahead(o4, g);
-        lanes::store3(
-            soa::rotate(lanes::load4(&r4[g]), lanes::load3(&v4[g])),
-            &mut o4[g],
-        );
-    }
-    core::hint::black_box(lines);
+    rotate_groups(r4, v4, o4);
     if !o1.is_empty() {
-        let (r, v) = (padded(r1, IDENTITY4), padded(v1, [0.0; 12]));
-        let mut o = [0.0; 12];
-        lanes::store3(soa::rotate(lanes::load4(&r), lanes::load3(&v)), &mut o);
-        o1.copy_from_slice(&o[..o1.len()]);
+        let mut o = [[0.0; 12]];
+        rotate_groups(&[padded(r1, IDENTITY4)], &[padded(v1, [0.0; 12])], &mut o);
+        o1.copy_from_slice(&o[0][..o1.len()]);
     }
     Ok(())
 }
@@ -609,16 +676,11 @@ pub fn from_euler(order: EulerOrder, angles: &[f32], out: &mut [f32]) -> Result<
     Kernel::FromEuler.count(&[angles.len(), out.len()])?;
     let (a4, a1) = angles.as_chunks::<12>();
     let (o4, o1) = out.as_chunks_mut::<16>();
-    let mut lines = 0;
-    for g in 0..o4.len() {
-        lines |= ahead(a4, g) | ahead(o4, g);
-        euler::four(order, &a4[g], &mut o4[g]);
-    }
-    core::hint::black_box(lines);
+    from_euler_groups(order, a4, o4);
     if !o1.is_empty() {
-        let mut o = [0.0; 16];
-        euler::four(order, &padded(a1, [0.0; 12]), &mut o);
-        o1.copy_from_slice(&o[..o1.len()]);
+        let mut o = [[0.0; 16]];
+        from_euler_groups(order, &[padded(a1, [0.0; 12])], &mut o);
+        o1.copy_from_slice(&o[0][..o1.len()]);
     }
     Ok(())
 }
@@ -645,30 +707,11 @@ pub fn to_euler(order: EulerOrder, quats: &[f32], out: &mut [f32]) -> Result<()>
     Kernel::ToEuler.count(&[quats.len(), out.len()])?;
     let (q4, q1) = quats.as_chunks::<16>();
     let (o4, o1) = out.as_chunks_mut::<12>();
-    // Lanes the kernel cannot take are converted per element, which also reports the error
-    // of the first invalid quaternion.
-    let redo = |q: &[f32; 16], o: &mut [f32; 12], used: usize, left: [bool; 4]| -> Result<()> {
-        let (q, _) = q.as_chunks::<4>();
-        let (o, _) = o.as_chunks_mut::<3>();
-        for k in (0..used).filter(|&k| left[k]) {
-            o[k] = crate::euler::to_euler(order, quat(&q[k]))?;
-        }
-        Ok(())
-    };
-    let mut lines = 0;
-    for g in 0..o4.len() {
-        lines |= ahead(q4, g) | ahead(o4, g);
-        let left = euler::to_four(order, &q4[g], &mut o4[g]);
-        if left.contains(&true) {
-            redo(&q4[g], &mut o4[g], 4, left)?;
-        }
-    }
-    core::hint::black_box(lines);
+    to_euler_groups(order, q4, o4, 4)?;
     if !o1.is_empty() {
-        let (q, mut o) = (padded(q1, IDENTITY4), [0.0; 12]);
-        let left = euler::to_four(order, &q, &mut o);
-        redo(&q, &mut o, q1.len() / 4, left)?;
-        o1.copy_from_slice(&o[..o1.len()]);
+        let mut o = [[0.0; 12]];
+        to_euler_groups(order, &[padded(q1, IDENTITY4)], &mut o, q1.len() / 4)?;
+        o1.copy_from_slice(&o[0][..o1.len()]);
     }
     Ok(())
 }

@@ -197,7 +197,7 @@ pub(crate) fn run(a: &[f32], b: &[f32], t: Param<'_>, out: &mut [f32]) -> Result
         Param::All(t) => {
             let w = Weights::new(F32x4::splat(t));
             groups(a, b, out, |_, a, b, o, used| {
-                eight(a, b, [&w, &w], o, used, |_| t)
+                eight(a, b, [&w, &w], o, used, &|_| t)
             })
         }
         Param::Each(ts) => groups(a, b, out, |first, a, b, o, used| {
@@ -205,7 +205,7 @@ pub(crate) fn run(a: &[f32], b: &[f32], t: Param<'_>, out: &mut [f32]) -> Result
             let lane = |i: usize| ts.get(first + i).copied().unwrap_or(0.0);
             let w = [0, 4]
                 .map(|g| Weights::new(F32x4::new(lane(g), lane(g + 1), lane(g + 2), lane(g + 3))));
-            eight(a, b, [&w[0], &w[1]], o, used, lane)
+            eight(a, b, [&w[0], &w[1]], o, used, &lane)
         }),
     }
 }
@@ -239,15 +239,17 @@ fn groups(
 }
 
 /// Eight slerps; the first `used` of them are real pairs (the rest is padding), and those
-/// the series cannot take are redone by [`interp::slerp_exact`] with parameter `t(i)`.
-#[inline(always)]
+/// the series cannot take are redone by [`interp::slerp_exact`] with parameter `t(i)`. Out of
+/// line: one copy of the SIMD code for every caller (the package's size budget), at a call
+/// per eight pairs.
+#[inline(never)]
 fn eight(
     a: &[f32; 32],
     b: &[f32; 32],
     w: [&Weights; 2],
     out: &mut [f32; 32],
     used: usize,
-    t: impl Fn(usize) -> f32,
+    t: &dyn Fn(usize) -> f32,
 ) -> Result<()> {
     let (a4, _) = a.as_chunks::<16>();
     let (b4, _) = b.as_chunks::<16>();
