@@ -1059,17 +1059,9 @@ fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> World {
         f64::from(q[3]),
     );
     let f = 2.0 / (x * x + y * y + z * z + w * w);
-    let (xf, yf, zf) = (x * f, y * f, z * f);
-    let (xx, yy, zz) = (x * xf, y * yf, z * zf);
-    let (xy, xz, yz) = (x * yf, x * zf, y * zf);
-    let (wx, wy, wz) = (w * xf, w * yf, w * zf);
-    let (sx, sy, sz) = (f64::from(s[0]), f64::from(s[1]), f64::from(s[2]));
     // The local 3x3, column by column: R * S.
-    let l = [
-        [(1.0 - (yy + zz)) * sx, (xy + wz) * sx, (xz - wy) * sx],
-        [(xy - wz) * sy, (1.0 - (xx + zz)) * sy, (yz + wx) * sy],
-        [(xz + wy) * sz, (yz - wx) * sz, (1.0 - (xx + yy)) * sz],
-    ];
+    let r = crate::batch::rotation_columns([x, y, z, w], f, 1.0);
+    let l: [[f64; 3]; 3] = core::array::from_fn(|j| r[j].map(|v| v * f64::from(s[j])));
     let mut out = [0.0; 12];
     for (j, c) in l.iter().enumerate() {
         for i in 0..3 {

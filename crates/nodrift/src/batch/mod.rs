@@ -47,7 +47,7 @@ mod slerp;
 mod soa;
 
 pub(crate) use slerp::slerp_one;
-pub(crate) use soa::hamilton;
+pub(crate) use soa::{hamilton, rotation_columns};
 
 use glam::Quat;
 

@@ -73,22 +73,40 @@ pub(crate) fn rotate(q: Quat4, v: Vec4x3) -> Vec4x3 {
     ]
 }
 
+/// The columns of the rotation matrix of `q = [x, y, z, w]`, for `f = 2 / |q|²` (2 for a unit
+/// `q`: then no division is needed): the one quaternion -> matrix formula of the crate's
+/// kernels, in the operation order of glam's `Mat3::from_quat`, for four lanes (`F32x4`, the
+/// batch compose) or one `f64` (the transform tree).
+#[inline(always)]
+#[must_use]
+pub(crate) fn rotation_columns<T>(q: [T; 4], f: T, one: T) -> [[T; 3]; 3]
+where
+    T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T>,
+{
+    let [x, y, z, w] = q;
+    let (xf, yf, zf) = (x * f, y * f, z * f);
+    let (xx, xy, xz) = (x * xf, x * yf, x * zf);
+    let (yy, yz, zz) = (y * yf, y * zf, z * zf);
+    let (wx, wy, wz) = (w * xf, w * yf, w * zf);
+    [
+        [one - (yy + zz), xy + wz, xz - wy],
+        [xy - wz, one - (xx + zz), yz + wx],
+        [xz + wy, yz - wx, one - (xx + yy)],
+    ]
+}
+
 /// `T * R * S` for four transforms, written as four column-major 4x4 matrices: the formula
 /// of glam's `Mat4::from_scale_rotation_translation`.
 #[inline(always)]
 pub(crate) fn compose(t: Vec4x3, r: Quat4, s: Vec4x3, out: &mut [f32; 64]) {
-    let [x, y, z, w] = r;
-    let (x2, y2, z2) = (x + x, y + y, z + z);
-    let (xx, xy, xz) = (x * x2, x * y2, x * z2);
-    let (yy, yz, zz) = (y * y2, y * z2, z * z2);
-    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-    let [sx, sy, sz] = s;
     let (one, zero) = (F32x4::splat(1.0), F32x4::splat(0.0));
+    let [c0, c1, c2] = rotation_columns(r, F32x4::splat(2.0), one);
     // Each transpose turns one column of the four matrices (one lane per matrix) into four
     // columns, one per matrix.
-    let c0 = lanes::transpose([(one - (yy + zz)) * sx, (xy + wz) * sx, (xz - wy) * sx, zero]);
-    let c1 = lanes::transpose([(xy - wz) * sy, (one - (xx + zz)) * sy, (yz + wx) * sy, zero]);
-    let c2 = lanes::transpose([(xz + wy) * sz, (yz - wx) * sz, (one - (xx + yy)) * sz, zero]);
+    let scaled = |c: [F32x4; 3], s: F32x4| lanes::transpose([c[0] * s, c[1] * s, c[2] * s, zero]);
+    let c0 = scaled(c0, s[0]);
+    let c1 = scaled(c1, s[1]);
+    let c2 = scaled(c2, s[2]);
     let c3 = lanes::transpose([t[0], t[1], t[2], one]);
     let (m, _) = out.as_chunks_mut::<16>();
     for (e, m) in m.iter_mut().enumerate() {
