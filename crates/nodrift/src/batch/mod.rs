@@ -319,6 +319,25 @@ fn padded<const N: usize>(rest: &[f32], fill: [f32; N]) -> [f32; N] {
     a
 }
 
+/// Reads one float of every 64-byte line of `slices` before a compute-bound kernel works on
+/// them: these loads are independent, so the processor fetches many lines at once, where
+/// [`ahead`]'s loads, behind a kernel's long chains of arithmetic, would each hold up the
+/// instructions behind them (measured: slerp 25 -> 16 ns per pair with cold caches). For
+/// the memory-bound kernels [`ahead`] is as good and needs no blocks.
+#[inline(always)]
+pub(crate) fn touch(slices: &[&[f32]]) {
+    let mut lines = 0u32;
+    for s in slices {
+        for x in s.iter().step_by(16) {
+            lines |= x.to_bits();
+        }
+    }
+    core::hint::black_box(lines);
+}
+
+/// Groups of four elements per block of [`touch`]: 256 elements.
+const BLOCK: usize = 64;
+
 /// How far ahead [`ahead`] reads, in groups of four elements.
 const AHEAD: usize = 16;
 
@@ -568,12 +587,12 @@ fn rotate_groups(r: &[[f32; 16]], v: &[[f32; 12]], o: &mut [[f32; 12]]) {
 /// The loop of [`from_euler`] (out of line, as [`quat_groups`]).
 #[inline(never)]
 fn from_euler_groups(order: EulerOrder, a: &[[f32; 12]], o: &mut [[f32; 16]]) {
-    let mut lines = 0;
-    for g in 0..o.len() {
-        lines |= ahead(a, g) | ahead(o, g);
-        euler::four(order, &a[g], &mut o[g]);
+    for (o, a) in o.chunks_mut(BLOCK).zip(a.chunks(BLOCK)) {
+        touch(&[a.as_flattened(), o.as_flattened()]);
+        for (o, a) in o.iter_mut().zip(a) {
+            euler::four(order, a, o);
+        }
     }
-    core::hint::black_box(lines);
 }
 
 /// The loop of [`to_euler`] (out of line, as [`quat_groups`]): the first `used` elements of
@@ -586,19 +605,19 @@ fn to_euler_groups(
     o: &mut [[f32; 12]],
     used: usize,
 ) -> Result<()> {
-    let mut lines = 0;
-    for g in 0..o.len() {
-        lines |= ahead(q, g) | ahead(o, g);
-        let left = euler::to_four(order, &q[g], &mut o[g]);
-        if left.contains(&true) {
-            let (q, _) = q[g].as_chunks::<4>();
-            let (o, _) = o[g].as_chunks_mut::<3>();
-            for k in (0..used).filter(|&k| left[k]) {
-                o[k] = crate::euler::to_euler(order, quat(&q[k]))?;
+    for (o, q) in o.chunks_mut(BLOCK).zip(q.chunks(BLOCK)) {
+        touch(&[q.as_flattened(), o.as_flattened()]);
+        for (o, q) in o.iter_mut().zip(q) {
+            let left = euler::to_four(order, q, o);
+            if left.contains(&true) {
+                let (q, _) = q.as_chunks::<4>();
+                let (o, _) = o.as_chunks_mut::<3>();
+                for k in (0..used).filter(|&k| left[k]) {
+                    o[k] = crate::euler::to_euler(order, quat(&q[k]))?;
+                }
             }
         }
     }
-    core::hint::black_box(lines);
     Ok(())
 }
 

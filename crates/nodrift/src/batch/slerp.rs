@@ -210,6 +210,9 @@ pub(crate) fn run(a: &[f32], b: &[f32], t: Param<'_>, out: &mut [f32]) -> Result
     }
 }
 
+/// Groups of eight pairs per block of [`super::touch`]: 256 pairs, 12 KiB.
+const BLOCK: usize = 32;
+
 /// Runs `f(first, a, b, out, used)` on the pairs eight at a time, the last one to seven
 /// padded with identity pairs (`used` of the eight are real).
 #[inline(always)]
@@ -222,12 +225,17 @@ fn groups(
     let (a8, a1) = a.as_chunks::<32>();
     let (b8, b1) = b.as_chunks::<32>();
     let (o8, o1) = out.as_chunks_mut::<32>();
-    let mut lines = 0;
-    for g in 0..o8.len() {
-        lines |= super::ahead(a8, g) | super::ahead(b8, g) | super::ahead(o8, g);
-        f(8 * g, &a8[g], &b8[g], &mut o8[g], 8)?;
+    // Compute-bound: the whole block is read into cache first (see `super::touch`).
+    let blocks = o8
+        .chunks_mut(BLOCK)
+        .zip(a8.chunks(BLOCK))
+        .zip(b8.chunks(BLOCK));
+    for (k, ((o, a), b)) in blocks.enumerate() {
+        super::touch(&[a.as_flattened(), b.as_flattened(), o.as_flattened()]);
+        for (g, ((o, a), b)) in o.iter_mut().zip(a).zip(b).enumerate() {
+            f(8 * (BLOCK * k + g), a, b, o, 8)?;
+        }
     }
-    core::hint::black_box(lines);
     if !o1.is_empty() {
         let pad: [f32; 32] = core::array::from_fn(|i| if i % 4 == 3 { 1.0 } else { 0.0 });
         let (a, b) = (super::padded(a1, pad), super::padded(b1, pad));
