@@ -1,34 +1,9 @@
-//! The app shell: tabs, hash routing, frame-time readout, keyboard shortcuts, test hook.
+//! The app shell: the tabs over the list of views, hash routing, the frame-time readout,
+//! keyboard shortcuts, the test hook. What a view shows is the view's business
+//! (`views::View`); the shell only picks which one and gives it a `ViewContext`.
 
-use eframe::egui;
-
-use crate::route::{Params, Route, Tab};
-use crate::views::{
-    conversions::ConversionsView, drift::DriftView, gimbal::GimbalView, interp::InterpView,
-};
-
-/// Named screen rectangles of widgets, published for the end-to-end tests.
-#[derive(Default)]
-pub struct Widgets(pub Vec<(String, egui::Rect)>);
-
-impl Widgets {
-    /// Records a widget's rectangle under a name.
-    pub fn mark(&mut self, name: &str, rect: egui::Rect) {
-        self.0.push((name.to_owned(), rect));
-    }
-}
-
-/// What the views get from the shell each frame.
-pub struct Frame<'a> {
-    /// Whether the 3D renderer is available.
-    pub has_3d: bool,
-    /// Widget rectangles for the test hook.
-    pub widgets: &'a mut Widgets,
-    /// Seconds since the last frame.
-    pub dt: f32,
-    /// A wall clock in milliseconds, for budgeting work within a frame.
-    pub now_ms: fn() -> f64,
-}
+use crate::route::Route;
+use crate::views::{self, View, ViewContext, Widgets};
 
 /// Smoothed frame timings.
 #[derive(Default)]
@@ -68,11 +43,10 @@ impl Stats {
 
 /// The playground.
 pub struct PlaygroundApp {
-    tab: Tab,
-    drift: DriftView,
-    gimbal: GimbalView,
-    interp: InterpView,
-    conversions: ConversionsView,
+    /// In tab order (`views::all`).
+    views: Vec<Box<dyn View>>,
+    /// The index of the view shown.
+    current: usize,
     stats: Stats,
     has_3d: bool,
     backend: String,
@@ -83,7 +57,7 @@ pub struct PlaygroundApp {
 
 impl PlaygroundApp {
     /// Creates the app; installs the 3D renderer when wgpu is up. `initial_hash` selects the
-    /// tab and parameters (`#gimbal?order=ZYX...`).
+    /// view and its parameters (`#gimbal?order=ZYX...`).
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, initial_hash: &str) -> Self {
         let mut backend = "none".to_owned();
@@ -100,7 +74,7 @@ impl PlaygroundApp {
                 eframe::wgpu::Backend::BrowserWebGpu => "WebGPU".to_owned(),
                 other => format!("{other:?}"),
             };
-            crate::render::install(rs, Some(crate::DEPTH_FORMAT));
+            crate::scene::gpu::install(rs);
             true
         } else {
             false
@@ -111,11 +85,8 @@ impl PlaygroundApp {
             style.visuals.panel_fill = egui::Color32::from_rgb(16, 18, 22);
         });
         let mut app = Self {
-            tab: Tab::Drift,
-            drift: DriftView::default(),
-            gimbal: GimbalView::default(),
-            interp: InterpView::default(),
-            conversions: ConversionsView::default(),
+            views: views::all(),
+            current: 0,
             stats: Stats::default(),
             has_3d,
             backend,
@@ -128,30 +99,22 @@ impl PlaygroundApp {
         app
     }
 
+    fn view(&self) -> &dyn View {
+        self.views[self.current].as_ref()
+    }
+
     fn apply_hash(&mut self, hash: &str) {
         let route = Route::parse(hash);
-        self.tab = route.tab;
-        match route.tab {
-            Tab::Drift => self.drift.apply(&route.params),
-            Tab::Gimbal => self.gimbal.apply(&route.params),
-            Tab::Interpolation => self.interp.apply(&route.params),
-            Tab::Conversions => self.conversions.apply(&route.params),
-        }
+        self.current = views::find(&self.views, &route.view);
+        self.views[self.current].apply(&route.params);
     }
 
     fn current_route(&self) -> Route {
-        let params: Params = match self.tab {
-            Tab::Drift => self.drift.params(),
-            Tab::Gimbal => self.gimbal.params(),
-            Tab::Interpolation => self.interp.params(),
-            Tab::Conversions => self.conversions.params(),
-        };
         Route {
-            tab: self.tab,
-            params,
+            view: self.view().key().to_owned(),
+            params: self.view().params(),
         }
     }
-
     /// Keeps the URL hash and the app in step: an edited hash (or back/forward) is applied,
     /// and the app's state is written back (at most a few times a second).
     fn sync_hash(&mut self, ctx: &egui::Context) {
@@ -188,12 +151,12 @@ impl PlaygroundApp {
             ui.heading(egui::RichText::new("nodrift").strong().color(egui::Color32::from_rgb(255, 190, 90)));
             ui.label(egui::RichText::new("playground").weak());
             ui.separator();
-            for (i, tab) in Tab::ALL.into_iter().enumerate() {
-                let label = format!("{} {}", i + 1, tab.title());
-                let r = ui.selectable_label(self.tab == tab, label);
-                self.widgets.mark(&format!("tab:{}", tab.key()), r.rect);
+            for (i, view) in self.views.iter().enumerate() {
+                let label = format!("{} {}", i + 1, view.title());
+                let r = ui.selectable_label(self.current == i, label);
+                self.widgets.mark(&format!("tab:{}", view.key()), r.rect);
                 if r.clicked() {
-                    self.tab = tab;
+                    self.current = i;
                 }
             }
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
@@ -208,6 +171,7 @@ impl PlaygroundApp {
         });
     }
 
+    /// Keys 1, 2, 3, ... pick the view at that place in the tab bar.
     fn shortcuts(&mut self, ctx: &egui::Context) {
         if ctx.egui_wants_keyboard_input() {
             return;
@@ -217,32 +181,32 @@ impl PlaygroundApp {
             egui::Key::Num2,
             egui::Key::Num3,
             egui::Key::Num4,
+            egui::Key::Num5,
+            egui::Key::Num6,
+            egui::Key::Num7,
+            egui::Key::Num8,
+            egui::Key::Num9,
         ];
-        for (key, tab) in keys.into_iter().zip(Tab::ALL) {
-            if ctx.input(|i| i.key_pressed(key)) {
-                self.tab = tab;
+        for (i, key) in keys.into_iter().enumerate().take(self.views.len()) {
+            if ctx.input(|input| input.key_pressed(key)) {
+                self.current = i;
             }
         }
     }
 
     fn publish(&self) {
-        let w = &self.widgets.0;
-        let state = match self.tab {
-            Tab::Drift => self.drift.hook_state(),
-            Tab::Gimbal => self.gimbal.hook_state(),
-            Tab::Interpolation => self.interp.hook_state(),
-            Tab::Conversions => self.conversions.hook_state(),
-        };
+        let state = self.view().hook_state();
         crate::platform::publish_hook(&crate::platform::Hook {
-            tab: self.tab.key(),
+            tab: self.view().key(),
             frames: self.stats.frames,
-            frames_simulated: self.drift.frames_simulated(),
+            // Only the drift view simulates; its count stays while another view is shown.
+            frames_simulated: self.views.iter().map(|v| v.frames_simulated()).sum(),
             frame_ms: self.stats.interval_ms,
             worst_frame_ms: self.stats.worst_interval_ms,
             cpu_ms: self.stats.cpu_ms,
             backend: &self.backend,
             has_3d: self.has_3d,
-            widgets: w,
+            widgets: &self.widgets.0,
             state: &state,
         });
     }
@@ -269,19 +233,18 @@ impl eframe::App for PlaygroundApp {
                     "3D rendering is unavailable (no wgpu render state).",
                 );
             }
-            let mut f = Frame {
-                has_3d: self.has_3d,
+            let painter: Option<views::ScenePainter> = if self.has_3d {
+                Some(crate::scene::gpu::paint_scene)
+            } else {
+                None
+            };
+            let mut cx = ViewContext {
+                painter,
                 widgets: &mut self.widgets,
                 dt,
                 now_ms: crate::platform::now_ms,
             };
-            let animating = match self.tab {
-                Tab::Drift => self.drift.ui(ui, &mut f),
-                Tab::Gimbal => self.gimbal.ui(ui, &mut f),
-                Tab::Interpolation => self.interp.ui(ui, &mut f),
-                Tab::Conversions => self.conversions.ui(ui, &mut f),
-            };
-            if animating {
+            if self.views[self.current].ui(ui, &mut cx) {
                 ctx.request_repaint();
             }
         });

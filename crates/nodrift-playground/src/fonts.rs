@@ -5,15 +5,15 @@
 
 use std::sync::Arc;
 
-use eframe::egui::{self, FontData, FontDefinitions, FontFamily};
+use egui::{FontData, FontDefinitions, FontFamily};
 
 /// The text font: Ubuntu Light reduced to the characters the playground needs (see
 /// `fonts/subset.py`; licence in `fonts/UFL.txt`).
-pub const TEXT_FONT: &[u8] = include_bytes!("../fonts/UbuntuLight-nodrift.ttf");
+pub(crate) const TEXT_FONT: &[u8] = include_bytes!("../fonts/UbuntuLight-nodrift.ttf");
 
 /// The font definitions the app uses.
 #[must_use]
-pub fn definitions() -> FontDefinitions {
+pub(crate) fn definitions() -> FontDefinitions {
     let mut defs = FontDefinitions::empty();
     defs.font_data.insert(
         "text".to_owned(),
@@ -26,7 +26,7 @@ pub fn definitions() -> FontDefinitions {
 }
 
 /// Installs the fonts into `ctx`.
-pub fn install(ctx: &egui::Context) {
+pub(crate) fn install(ctx: &egui::Context) {
     ctx.set_fonts(definitions());
 }
 
@@ -38,13 +38,19 @@ mod tests {
     /// outside it would be drawn as a replacement box.
     #[test]
     fn the_fonts_cover_every_character_in_the_source() {
+        // Every file with text that reaches the screen.
         let sources = [
             include_str!("app.rs"),
             include_str!("route.rs"),
             include_str!("view3d.rs"),
             include_str!("views/mod.rs"),
+            include_str!("views/common.rs"),
             include_str!("views/conversions.rs"),
-            include_str!("views/drift.rs"),
+            include_str!("views/drift/mod.rs"),
+            include_str!("views/drift/controls.rs"),
+            include_str!("views/drift/plot.rs"),
+            include_str!("views/drift/table.rs"),
+            include_str!("views/drift/viewports.rs"),
             include_str!("views/gimbal.rs"),
             include_str!("views/interp.rs"),
         ];

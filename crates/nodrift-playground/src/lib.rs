@@ -7,81 +7,44 @@
 //! Every number and every orientation on screen comes from the `nodrift` core crate; the
 //! playground only builds meshes, cameras and widgets around it.
 //!
-//! Runs in the browser (`start(canvas_id)`, exported to JS; wgpu on WebGL2, the only web
-//! backend compiled in, for size) and natively (`cargo run -p nodrift-playground`).
+//! Runs in the browser (the exported `WebHandle`: `new WebHandle()`, `await
+//! handle.start(canvasId)`; wgpu on WebGL2, the only web backend compiled in, for size) and
+//! natively (`cargo run -p nodrift-playground`).
+//!
+//! Where things are:
+//!
+//! - `views/`: the four views, each a [`views::View`] (state, URL parameters, widgets), and
+//!   the per-frame `ViewContext` the shell hands them; `views/common.rs` for shared helpers;
+//! - `scene/`: what the 3D viewports draw (`mod.rs`), the meshes (`mesh.rs`), and the wgpu
+//!   renderer (`gpu.rs` and `scene.wgsl`);
+//! - `view3d.rs`: the orbit camera and viewport plumbing; `route.rs`: the URL hash;
+//!   `fonts.rs`: the one font;
+//! - with the `app` feature (the default): `app.rs` (the shell: tabs, hash sync, test hook),
+//!   `platform.rs` (URL, clock and test hook on the web and natively), `web.rs` (the browser
+//!   entry).
+//!
+//! Without the `app` feature the crate builds on plain egui, with no eframe, wgpu or winit:
+//! that is what the unit tests use (`cargo test -p nodrift-playground --lib
+//! --no-default-features`).
 
-pub mod app;
-pub mod fonts;
-pub mod mesh;
-pub mod platform;
-pub mod render;
-pub mod route;
-pub mod view3d;
-pub mod views;
+// Without the shell nothing reads what only it and the GPU code read (scene buffers, tab
+// titles, ...): the test build does not need to hear about it.
+#![cfg_attr(not(feature = "app"), allow(dead_code))]
 
+mod fonts;
+mod route;
+mod scene;
+mod view3d;
+mod views;
+
+#[cfg(feature = "app")]
+mod app;
+#[cfg(feature = "app")]
+mod platform;
+#[cfg(all(feature = "app", target_arch = "wasm32"))]
+mod web;
+
+#[cfg(feature = "app")]
 pub use app::PlaygroundApp;
-
-/// The depth buffer format the app asks eframe for (24 bits).
-pub const DEPTH_FORMAT: eframe::wgpu::TextureFormat = eframe::wgpu::TextureFormat::Depth24Plus;
-
-/// Depth bits to request from eframe, matching [`DEPTH_FORMAT`].
-pub const DEPTH_BITS: u8 = 24;
-
-#[cfg(target_arch = "wasm32")]
-mod web {
-    use wasm_bindgen::JsCast as _;
-    use wasm_bindgen::prelude::*;
-
-    /// Starts the playground on the `<canvas id=canvas_id>`. Resolves when it runs; rejects
-    /// with a message when graphics cannot be initialized (no WebGL2).
-    ///
-    /// # Errors
-    ///
-    /// A JS error when the canvas is missing or WebGL2 cannot be initialized.
-    #[wasm_bindgen]
-    pub async fn start(canvas_id: String) -> Result<(), JsValue> {
-        let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
-        let document = web_sys::window()
-            .and_then(|w| w.document())
-            .ok_or_else(|| JsValue::from_str("no document"))?;
-        let canvas = document
-            .get_element_by_id(&canvas_id)
-            .ok_or_else(|| JsValue::from_str(&format!("no element with id {canvas_id:?}")))?
-            .dyn_into::<web_sys::HtmlCanvasElement>()
-            .map_err(|_| JsValue::from_str(&format!("#{canvas_id} is not a <canvas>")))?;
-        let hash = web_sys::window()
-            .and_then(|w| w.location().hash().ok())
-            .unwrap_or_default();
-        // No dithering: it costs fill rate (software WebGL is fill-bound) and the UI has no
-        // gradients to band.
-        let options = eframe::WebOptions {
-            depth_buffer: super::DEPTH_BITS,
-            dithering: false,
-            ..Default::default()
-        };
-        let runner = eframe::WebRunner::new();
-        runner
-            .start(
-                canvas,
-                options,
-                Box::new(move |cc| Ok(Box::new(super::PlaygroundApp::new(cc, &hash)))),
-            )
-            .await?;
-        // Keep the runner alive for the page's lifetime; expose whether it has panicked.
-        let check = runner.clone();
-        let closure = Closure::<dyn Fn() -> JsValue>::new(move || {
-            check
-                .panic_summary()
-                .map_or(JsValue::NULL, |s| JsValue::from_str(&s.message()))
-        });
-        if let Some(window) = web_sys::window() {
-            let _ = js_sys::Reflect::set(
-                &window,
-                &JsValue::from_str("__nodriftPanic"),
-                closure.as_ref(),
-            );
-        }
-        closure.forget();
-        Ok(())
-    }
-}
+#[cfg(feature = "app")]
+pub use scene::gpu::DEPTH_BITS;

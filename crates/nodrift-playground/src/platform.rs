@@ -1,30 +1,30 @@
 //! The little the app needs from its host: the URL hash, a clock, and (on the web) the
 //! read-only test hook `window.__nodrift`.
 
-use eframe::egui;
-
 /// What the test hook publishes.
-pub struct Hook<'a> {
+// Natively there is no page to publish to: nothing reads the fields there.
+#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+pub(crate) struct Hook<'a> {
     /// Current tab key.
-    pub tab: &'static str,
+    pub(crate) tab: &'static str,
     /// Frames the app has drawn.
-    pub frames: u64,
+    pub(crate) frames: u64,
     /// Frames the drift simulator has run.
-    pub frames_simulated: u64,
+    pub(crate) frames_simulated: u64,
     /// Smoothed interval between frames, ms.
-    pub frame_ms: f32,
+    pub(crate) frame_ms: f32,
     /// Worst interval of the last 120 frames, ms.
-    pub worst_frame_ms: f32,
+    pub(crate) worst_frame_ms: f32,
     /// Smoothed CPU time per frame, ms.
-    pub cpu_ms: f32,
+    pub(crate) cpu_ms: f32,
     /// The wgpu backend.
-    pub backend: &'a str,
+    pub(crate) backend: &'a str,
     /// Whether 3D is drawn.
-    pub has_3d: bool,
+    pub(crate) has_3d: bool,
     /// Named widget rectangles (points = CSS pixels relative to the canvas).
-    pub widgets: &'a [(String, egui::Rect)],
+    pub(crate) widgets: &'a [(String, egui::Rect)],
     /// A few numbers describing the current view's state.
-    pub state: &'a [(&'static str, f64)],
+    pub(crate) state: &'a [(&'static str, f64)],
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -33,12 +33,12 @@ mod imp {
     use wasm_bindgen::JsValue;
 
     /// The URL hash (`#...`), or `None` where there is no URL.
-    pub fn read_hash() -> Option<String> {
+    pub(crate) fn read_hash() -> Option<String> {
         web_sys::window()?.location().hash().ok()
     }
 
     /// Replaces the URL hash without adding a history entry.
-    pub fn write_hash(hash: &str) {
+    pub(crate) fn write_hash(hash: &str) {
         if let Some(window) = web_sys::window()
             && let Ok(history) = window.history()
         {
@@ -47,7 +47,7 @@ mod imp {
     }
 
     /// Milliseconds from an arbitrary start, with sub-millisecond resolution where available.
-    pub fn now_ms() -> f64 {
+    pub(crate) fn now_ms() -> f64 {
         web_sys::window()
             .and_then(|w| w.performance())
             .map_or_else(js_sys::Date::now, |p| p.now())
@@ -58,7 +58,7 @@ mod imp {
     }
 
     /// Publishes the test hook (`window.__nodrift`, a frozen object).
-    pub fn publish_hook(hook: &Hook<'_>) {
+    pub(crate) fn publish_hook(hook: &Hook<'_>) {
         let Some(window) = web_sys::window() else {
             return;
         };
@@ -97,21 +97,21 @@ mod imp {
     use std::time::Instant;
 
     /// The URL hash (`#...`), or `None` where there is no URL.
-    pub fn read_hash() -> Option<String> {
+    pub(crate) fn read_hash() -> Option<String> {
         None
     }
 
     /// Replaces the URL hash without adding a history entry.
-    pub fn write_hash(_hash: &str) {}
+    pub(crate) fn write_hash(_hash: &str) {}
 
     /// Milliseconds from an arbitrary start, with sub-millisecond resolution where available.
-    pub fn now_ms() -> f64 {
+    pub(crate) fn now_ms() -> f64 {
         static START: OnceLock<Instant> = OnceLock::new();
         START.get_or_init(Instant::now).elapsed().as_secs_f64() * 1000.0
     }
 
     /// Publishes the test hook (`window.__nodrift`, a frozen object).
-    pub fn publish_hook(_hook: &Hook<'_>) {}
+    pub(crate) fn publish_hook(_hook: &Hook<'_>) {}
 }
 
-pub use imp::{now_ms, publish_hook, read_hash, write_hash};
+pub(crate) use imp::{now_ms, publish_hook, read_hash, write_hash};

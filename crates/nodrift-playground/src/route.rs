@@ -1,78 +1,26 @@
-//! URL-hash routing: `#drift`, `#gimbal`, `#interpolation`, `#conversions`, each optionally
-//! followed by `?key=value&key=value` with the view's shareable parameters.
+//! URL-hash routing: `#<view key>`, optionally followed by `?key=value&key=value` with the
+//! view's shareable parameters. Which keys exist is the views' business (`View::key`).
 
 use std::str::FromStr;
 
-/// The four views.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Tab {
-    /// Matrix drift, the seed's experiment.
-    #[default]
-    Drift,
-    /// Gimbal lock.
-    Gimbal,
-    /// Euler lerp vs slerp vs nlerp vs squad.
-    Interpolation,
-    /// Quaternion, axis-angle, Euler and matrix, converted live.
-    Conversions,
-}
-
-impl Tab {
-    /// All tabs in display order.
-    pub const ALL: [Self; 4] = [
-        Self::Drift,
-        Self::Gimbal,
-        Self::Interpolation,
-        Self::Conversions,
-    ];
-
-    /// The hash key.
-    #[must_use]
-    pub const fn key(self) -> &'static str {
-        match self {
-            Self::Drift => "drift",
-            Self::Gimbal => "gimbal",
-            Self::Interpolation => "interpolation",
-            Self::Conversions => "conversions",
-        }
-    }
-
-    /// The tab's title.
-    #[must_use]
-    pub const fn title(self) -> &'static str {
-        match self {
-            Self::Drift => "Matrix drift",
-            Self::Gimbal => "Gimbal lock",
-            Self::Interpolation => "Interpolation",
-            Self::Conversions => "Conversions",
-        }
-    }
-
-    /// The tab for a hash key.
-    #[must_use]
-    pub fn from_key(key: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|t| t.key() == key)
-    }
-}
-
 /// Parameters as ordered key-value pairs.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Params(pub Vec<(String, String)>);
+pub(crate) struct Params(pub(crate) Vec<(String, String)>);
 
 impl Params {
     /// Adds a pair.
-    pub fn push(&mut self, key: &str, value: impl ToString) {
+    pub(crate) fn push(&mut self, key: &str, value: impl ToString) {
         self.0.push((key.to_owned(), value.to_string()));
     }
 
     /// Adds a float with a compact, exact-enough representation.
-    pub fn push_f32(&mut self, key: &str, value: f32) {
+    pub(crate) fn push_f32(&mut self, key: &str, value: f32) {
         self.push(key, format_f32(value));
     }
 
     /// The raw value of `key`.
     #[must_use]
-    pub fn raw(&self, key: &str) -> Option<&str> {
+    pub(crate) fn raw(&self, key: &str) -> Option<&str> {
         self.0
             .iter()
             .find(|(k, _)| k == key)
@@ -81,19 +29,19 @@ impl Params {
 
     /// The parsed value of `key`.
     #[must_use]
-    pub fn get<T: FromStr>(&self, key: &str) -> Option<T> {
+    pub(crate) fn get<T: FromStr>(&self, key: &str) -> Option<T> {
         self.raw(key).and_then(|v| v.parse().ok())
     }
 
     /// A finite float.
     #[must_use]
-    pub fn f32(&self, key: &str) -> Option<f32> {
+    pub(crate) fn f32(&self, key: &str) -> Option<f32> {
         self.get::<f32>(key).filter(|v| v.is_finite())
     }
 
     /// `n` comma-separated finite floats.
     #[must_use]
-    pub fn floats<const N: usize>(&self, key: &str) -> Option<[f32; N]> {
+    pub(crate) fn floats<const N: usize>(&self, key: &str) -> Option<[f32; N]> {
         let raw = self.raw(key)?;
         let values: Vec<f32> = raw
             .split(',')
@@ -107,7 +55,7 @@ impl Params {
 
 /// Formats a float with at most 5 significant decimals, trimming zeros.
 #[must_use]
-pub fn format_f32(v: f32) -> String {
+pub(crate) fn format_f32(v: f32) -> String {
     let s = format!("{v:.5}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" {
@@ -119,7 +67,7 @@ pub fn format_f32(v: f32) -> String {
 
 /// Comma-joined floats.
 #[must_use]
-pub fn join_f32(values: &[f32]) -> String {
+pub(crate) fn join_f32(values: &[f32]) -> String {
     values
         .iter()
         .map(|v| format_f32(*v))
@@ -129,19 +77,20 @@ pub fn join_f32(values: &[f32]) -> String {
 
 /// A parsed hash.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Route {
-    /// The tab (the default when the hash names none).
-    pub tab: Tab,
+pub(crate) struct Route {
+    /// The view's key, as written (empty when the hash names none; the shell shows its first
+    /// view for a key it does not know).
+    pub(crate) view: String,
     /// The parameters after `?`.
-    pub params: Params,
+    pub(crate) params: Params,
 }
 
 impl Route {
-    /// Parses `#tab?k=v&k=v` (the `#` is optional). Unknown tabs give the default tab.
+    /// Parses `#view?k=v&k=v` (the `#` is optional).
     #[must_use]
-    pub fn parse(hash: &str) -> Self {
+    pub(crate) fn parse(hash: &str) -> Self {
         let hash = hash.strip_prefix('#').unwrap_or(hash);
-        let (tab, query) = hash.split_once('?').unwrap_or((hash, ""));
+        let (view, query) = hash.split_once('?').unwrap_or((hash, ""));
         let params = query
             .split('&')
             .filter(|kv| !kv.is_empty())
@@ -151,15 +100,15 @@ impl Route {
             })
             .collect();
         Self {
-            tab: Tab::from_key(tab).unwrap_or_default(),
+            view: view.to_owned(),
             params: Params(params),
         }
     }
 
     /// The hash string, with `#`.
     #[must_use]
-    pub fn format(&self) -> String {
-        let mut s = format!("#{}", self.tab.key());
+    pub(crate) fn format(&self) -> String {
+        let mut s = format!("#{}", self.view);
         for (i, (k, v)) in self.params.0.iter().enumerate() {
             s.push(if i == 0 { '?' } else { '&' });
             s.push_str(&encode(k));
@@ -210,7 +159,7 @@ mod tests {
     #[test]
     fn round_trips() {
         let mut r = Route {
-            tab: Tab::Gimbal,
+            view: "gimbal".to_owned(),
             params: Params::default(),
         };
         r.params.push("order", "XYZ-ext");
@@ -223,12 +172,5 @@ mod tests {
             Route::parse(&s).params.floats::<3>("angles"),
             Some([1.0, -2.5, 0.0])
         );
-    }
-
-    #[test]
-    fn unknown_tab_is_default() {
-        assert_eq!(Route::parse("#nope").tab, Tab::Drift);
-        assert_eq!(Route::parse("").tab, Tab::Drift);
-        assert_eq!(Route::parse("#conversions").tab, Tab::Conversions);
     }
 }

@@ -1,27 +1,26 @@
 //! Camera and input plumbing shared by the 3D viewports.
 
-use eframe::egui;
 use nodrift::glam::Vec3;
 
-use crate::render::Camera;
+use crate::scene::Camera;
 
 /// An orbit camera around a target, Z up. Drag to orbit, scroll to zoom.
 #[derive(Clone, Copy, Debug)]
-pub struct Orbit {
+pub(crate) struct Orbit {
     /// Angle around Z, radians.
-    pub yaw: f32,
+    pub(crate) yaw: f32,
     /// Elevation, radians.
-    pub pitch: f32,
+    pub(crate) pitch: f32,
     /// Distance to the target.
-    pub distance: f32,
+    pub(crate) distance: f32,
     /// The point orbited.
-    pub target: Vec3,
+    pub(crate) target: Vec3,
 }
 
 impl Orbit {
     /// A camera looking at `target` from `distance`, from the front-right and a bit above.
     #[must_use]
-    pub fn new(target: Vec3, distance: f32) -> Self {
+    pub(crate) fn new(target: Vec3, distance: f32) -> Self {
         Self {
             yaw: 0.65,
             pitch: 0.42,
@@ -31,7 +30,7 @@ impl Orbit {
     }
 
     /// Orbits with a drag and zooms with the scroll wheel while hovered.
-    pub fn interact(&mut self, ui: &egui::Ui, response: &egui::Response) {
+    pub(crate) fn interact(&mut self, ui: &egui::Ui, response: &egui::Response) {
         if response.dragged() {
             let d = response.drag_delta();
             self.yaw -= d.x * 0.01;
@@ -47,7 +46,7 @@ impl Orbit {
 
     /// The camera.
     #[must_use]
-    pub fn camera(&self) -> Camera {
+    pub(crate) fn camera(&self) -> Camera {
         let dir = Vec3::new(
             self.pitch.cos() * self.yaw.cos(),
             self.pitch.cos() * self.yaw.sin(),
@@ -63,7 +62,7 @@ impl Orbit {
 }
 
 /// Allocates a viewport of `size` (clamped to the available width) that senses drags.
-pub fn viewport(ui: &mut egui::Ui, size: egui::Vec2) -> (egui::Rect, egui::Response) {
+pub(crate) fn viewport(ui: &mut egui::Ui, size: egui::Vec2) -> (egui::Rect, egui::Response) {
     let width = size.x.min(ui.available_width()).max(60.0);
     ui.allocate_exact_size(
         egui::vec2(width, size.y.max(60.0)),
@@ -72,7 +71,7 @@ pub fn viewport(ui: &mut egui::Ui, size: egui::Vec2) -> (egui::Rect, egui::Respo
 }
 
 /// A caption drawn in the top-left corner of a viewport.
-pub fn caption(ui: &egui::Ui, rect: egui::Rect, text: &str, color: egui::Color32) {
+pub(crate) fn caption(ui: &egui::Ui, rect: egui::Rect, text: &str, color: egui::Color32) {
     ui.painter().text(
         rect.left_top() + egui::vec2(8.0, 6.0),
         egui::Align2::LEFT_TOP,
@@ -83,19 +82,11 @@ pub fn caption(ui: &egui::Ui, rect: egui::Rect, text: &str, color: egui::Color32
 }
 
 /// Linear colour helpers for the scene.
-pub mod colors {
+pub(crate) mod colors {
     /// Naive strategy / warnings.
-    pub const RED: [f32; 4] = [0.9, 0.28, 0.25, 1.0];
-    /// Correct strategy.
-    pub const GREEN: [f32; 4] = [0.3, 0.8, 0.4, 1.0];
-    /// Neutral body.
-    pub const GREY: [f32; 4] = [0.75, 0.77, 0.8, 1.0];
+    pub(crate) const RED: [f32; 4] = [0.9, 0.28, 0.25, 1.0];
     /// Highlight.
-    pub const AMBER: [f32; 4] = [1.0, 0.7, 0.15, 1.0];
-    /// Accent.
-    pub const BLUE: [f32; 4] = [0.3, 0.55, 1.0, 1.0];
-    /// Accent.
-    pub const PURPLE: [f32; 4] = [0.7, 0.45, 0.95, 1.0];
+    pub(crate) const AMBER: [f32; 4] = [1.0, 0.7, 0.15, 1.0];
     /// Plain white (keeps vertex colours).
-    pub const WHITE: [f32; 4] = [1.0, 1.0, 1.0, 1.0];
+    pub(crate) const WHITE: [f32; 4] = [1.0, 1.0, 1.0, 1.0];
 }

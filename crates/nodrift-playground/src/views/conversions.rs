@@ -2,19 +2,18 @@
 //! others live, with the seed's equations in their correct form and the round-trip errors.
 //! Every conversion is a `nodrift` call.
 
-use eframe::egui;
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3};
 
-use crate::app::Frame;
-use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params};
+use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::{deg, header_row, order_picker, rad, rot4, sci};
+use crate::views::common::{deg, header_row, order_picker, rad, rot4, sci};
+use crate::views::{View, ViewContext};
 
 /// Which representation the user types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Input {
+pub(crate) enum Input {
     /// `[x, y, z, w]`.
     Quaternion,
     /// Axis and angle.
@@ -46,7 +45,7 @@ impl Input {
 }
 
 /// The Conversions view.
-pub struct ConversionsView {
+pub(crate) struct ConversionsView {
     mode: Input,
     quat: [f32; 4],
     axis: [f32; 3],
@@ -141,77 +140,6 @@ impl ConversionsView {
         }
     }
 
-    /// Numbers for the test hook.
-    #[must_use]
-    pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
-        let mode = Input::ALL.iter().position(|m| *m == self.mode).unwrap_or(0) as f64;
-        match self.rotation() {
-            Ok(q) => vec![
-                ("mode", mode),
-                ("valid", 1.0),
-                ("qx", f64::from(q.x)),
-                ("qy", f64::from(q.y)),
-                ("qz", f64::from(q.z)),
-                ("qw", f64::from(q.w)),
-            ],
-            Err(_) => vec![("mode", mode), ("valid", 0.0)],
-        }
-    }
-
-    /// The shareable parameters.
-    #[must_use]
-    pub fn params(&self) -> Params {
-        let mut p = Params::default();
-        p.push("input", self.mode.key());
-        match self.mode {
-            Input::Quaternion => p.push("q", route::join_f32(&self.quat)),
-            Input::AxisAngle => {
-                p.push("axis", route::join_f32(&self.axis));
-                p.push_f32("angle", self.angle);
-            }
-            Input::Euler => {
-                p.push("order", self.order);
-                p.push("angles", route::join_f32(&self.euler));
-            }
-            Input::Matrix => p.push("m", route::join_f32(&self.matrix.concat())),
-        }
-        if self.mode != Input::Euler {
-            p.push("order", self.order);
-        }
-        p
-    }
-
-    /// Applies shared parameters.
-    pub fn apply(&mut self, p: &Params) {
-        if let Some(m) = p
-            .raw("input")
-            .and_then(|k| Input::ALL.into_iter().find(|m| m.key() == k))
-        {
-            self.mode = m;
-        }
-        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
-            self.order = o;
-        }
-        if let Some(q) = p.floats::<4>("q") {
-            self.quat = q;
-        }
-        if let Some(a) = p.floats::<3>("axis") {
-            self.axis = a;
-        }
-        if let Some(a) = p.f32("angle") {
-            self.angle = a;
-        }
-        if let Some(e) = p.floats::<3>("angles") {
-            self.euler = e;
-        }
-        if let Some(m) = p.floats::<9>("m") {
-            self.matrix = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
-        }
-        if let Ok(q) = self.rotation() {
-            self.fill_from(q);
-        }
-    }
-
     fn apply_paste(&mut self) {
         let nums: Result<Vec<f32>, _> = self
             .paste
@@ -255,27 +183,14 @@ impl ConversionsView {
         }
     }
 
-    /// Shows the view; returns whether it animates.
-    pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
-        egui::Panel::left("conv_input")
-            .default_size(360.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui, f));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.output_ui(ui, f));
-        });
-        false
-    }
-
-    fn input_ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+    fn input_ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         ui.heading("Conversions");
         ui.label("Type one representation; the others follow, each computed by nodrift.");
         ui.add_space(6.0);
         ui.horizontal_wrapped(|ui| {
             for m in Input::ALL {
                 let r = ui.selectable_label(self.mode == m, m.title());
-                f.widgets.mark(&format!("conv:mode-{}", m.key()), r.rect);
+                cx.widgets.mark(&format!("conv:mode-{}", m.key()), r.rect);
                 if r.clicked() && self.mode != m {
                     // The new input starts from the same rotation.
                     if let Ok(q) = self.rotation() {
@@ -297,7 +212,7 @@ impl ConversionsView {
                                 .prefix(format!("{name} "))
                                 .max_decimals(6),
                         );
-                        f.widgets.mark(&format!("conv:q{name}"), r.rect);
+                        cx.widgets.mark(&format!("conv:q{name}"), r.rect);
                         changed |= r.changed();
                     }
                 });
@@ -349,7 +264,7 @@ impl ConversionsView {
                             .suffix("°")
                             .text(format!("{} about {}", ["a", "b", "c"][i], axes[i].letter())),
                     );
-                    f.widgets.mark(&format!("conv:euler-{i}"), r.rect);
+                    cx.widgets.mark(&format!("conv:euler-{i}"), r.rect);
                     changed |= r.changed();
                 }
                 ui.label(
@@ -386,7 +301,7 @@ impl ConversionsView {
                 .hint_text("0.1, 0.2, 0.3, 0.927  or 9 / 16 column-major")
                 .desired_width(f32::INFINITY),
         );
-        f.widgets.mark("conv:paste", r.rect);
+        cx.widgets.mark("conv:paste", r.rect);
         if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
             self.apply_paste();
             changed = true;
@@ -427,7 +342,7 @@ impl ConversionsView {
         ui.label(egui::RichText::new("The seed writes quaternions [w, x, y, z]; nodrift arrays are [x, y, z, w] (glam, three.js, gl-matrix).").small().weak());
     }
 
-    fn output_ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+    fn output_ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         let q = match self.rotation() {
             Ok(q) => q,
             Err(e) => {
@@ -439,10 +354,10 @@ impl ConversionsView {
             let ui = &mut cols[0];
             let size = egui::vec2(ui.available_width(), (ui.available_width() * 0.8).min(420.0));
             let (rect, response) = viewport(ui, size);
-            f.widgets.mark("conv:view", rect);
+            cx.widgets.mark("conv:view", rect);
             self.orbit.interact(ui, &response);
             let aa = nodrift::quat::to_axis_angle(q);
-            if f.has_3d {
+            if let Some(paint) = cx.painter {
                 let mut scene = Scene::new(30, self.orbit.camera());
                 scene.axes(1.3);
                 scene.mesh(StaticMesh::Plane, rot4(q), colors::WHITE, Shading::Lit);
@@ -451,7 +366,7 @@ impl ConversionsView {
                 {
                     scene.arrow(-axis * 1.4, axis * 2.8, 0.025, colors::AMBER);
                 }
-                paint_scene(ui, rect, scene);
+                paint(ui, rect, scene);
             }
             caption(ui, rect, "the rotation (amber: its axis)", egui::Color32::from_gray(220));
 
@@ -600,6 +515,94 @@ impl ConversionsView {
                         }
                     });
             });
+    }
+}
+
+impl View for ConversionsView {
+    fn key(&self) -> &'static str {
+        "conversions"
+    }
+
+    fn title(&self) -> &'static str {
+        "Conversions"
+    }
+
+    fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let mode = Input::ALL.iter().position(|m| *m == self.mode).unwrap_or(0) as f64;
+        match self.rotation() {
+            Ok(q) => vec![
+                ("mode", mode),
+                ("valid", 1.0),
+                ("qx", f64::from(q.x)),
+                ("qy", f64::from(q.y)),
+                ("qz", f64::from(q.z)),
+                ("qw", f64::from(q.w)),
+            ],
+            Err(_) => vec![("mode", mode), ("valid", 0.0)],
+        }
+    }
+
+    fn params(&self) -> Params {
+        let mut p = Params::default();
+        p.push("input", self.mode.key());
+        match self.mode {
+            Input::Quaternion => p.push("q", route::join_f32(&self.quat)),
+            Input::AxisAngle => {
+                p.push("axis", route::join_f32(&self.axis));
+                p.push_f32("angle", self.angle);
+            }
+            Input::Euler => {
+                p.push("order", self.order);
+                p.push("angles", route::join_f32(&self.euler));
+            }
+            Input::Matrix => p.push("m", route::join_f32(&self.matrix.concat())),
+        }
+        if self.mode != Input::Euler {
+            p.push("order", self.order);
+        }
+        p
+    }
+
+    fn apply(&mut self, p: &Params) {
+        if let Some(m) = p
+            .raw("input")
+            .and_then(|k| Input::ALL.into_iter().find(|m| m.key() == k))
+        {
+            self.mode = m;
+        }
+        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
+            self.order = o;
+        }
+        if let Some(q) = p.floats::<4>("q") {
+            self.quat = q;
+        }
+        if let Some(a) = p.floats::<3>("axis") {
+            self.axis = a;
+        }
+        if let Some(a) = p.f32("angle") {
+            self.angle = a;
+        }
+        if let Some(e) = p.floats::<3>("angles") {
+            self.euler = e;
+        }
+        if let Some(m) = p.floats::<9>("m") {
+            self.matrix = [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]];
+        }
+        if let Ok(q) = self.rotation() {
+            self.fill_from(q);
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        egui::Panel::left("conv_input")
+            .default_size(360.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui, cx));
+            });
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.output_ui(ui, cx));
+        });
+        false
     }
 }
 

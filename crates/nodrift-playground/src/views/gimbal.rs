@@ -5,18 +5,17 @@
 //! test is `nodrift::euler::gimbal_lock_distance` / `is_gimbal_locked`; the arcball composes
 //! with `nodrift::quat::mul` and `nodrift::interp::from_rotation_arc`.
 
-use eframe::egui;
 use nodrift::euler::{self, Axis, EulerOrder};
 use nodrift::glam::{Mat4, Quat, Vec3};
 
-use crate::app::Frame;
-use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params};
+use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::{deg, order_picker, rad, rot4, rotate};
+use crate::views::common::{deg, order_picker, rad, rot4, rotate};
+use crate::views::{View, ViewContext};
 
 /// The Gimbal view.
-pub struct GimbalView {
+pub(crate) struct GimbalView {
     order: EulerOrder,
     /// Slider values, degrees.
     angles: [f32; 3],
@@ -119,85 +118,7 @@ impl GimbalView {
         )
     }
 
-    /// Numbers for the test hook.
-    #[must_use]
-    pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
-        let q = self.q();
-        vec![
-            (
-                "locked",
-                f64::from(u8::from(euler::is_gimbal_locked(self.order, q))),
-            ),
-            (
-                "lockDistance",
-                f64::from(euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN)),
-            ),
-            ("a", f64::from(self.angles[0])),
-            ("b", f64::from(self.angles[1])),
-            ("c", f64::from(self.angles[2])),
-            ("ballX", f64::from(self.ball.x)),
-            ("ballY", f64::from(self.ball.y)),
-            ("ballZ", f64::from(self.ball.z)),
-            ("ballW", f64::from(self.ball.w)),
-        ]
-    }
-
-    /// The shareable parameters.
-    #[must_use]
-    pub fn params(&self) -> Params {
-        let mut p = Params::default();
-        p.push("order", self.order);
-        p.push("angles", route::join_f32(&self.angles));
-        if !self.follow {
-            p.push("ball", route::join_f32(&self.ball.to_array()));
-        }
-        p
-    }
-
-    /// Applies shared parameters.
-    pub fn apply(&mut self, p: &Params) {
-        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
-            self.order = o;
-        }
-        if let Some(a) = p.floats::<3>("angles") {
-            self.angles = a;
-        }
-        if let Some(b) = p
-            .floats::<4>("ball")
-            .and_then(|b| nodrift::quat::normalize(Quat::from_array(b)).ok())
-        {
-            self.ball = b;
-            self.follow = false;
-        } else {
-            self.follow = true;
-            self.ball = self.q();
-        }
-    }
-
-    /// Shows the view; returns whether it animates.
-    pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
-        let singular = self.order.singular_middle_angles();
-        if self.animate {
-            self.phase += f.dt * 0.5;
-            // Ease the middle angle from 0 to the singular value, hold there, come back.
-            let s = ((1.0 - (self.phase).cos()) * 0.5 * 1.25).min(1.0);
-            let target = deg(singular[1]);
-            let start = if self.order.is_proper() { 90.0 } else { 0.0 };
-            self.angles[1] = start + (target - start) * s;
-            if self.follow {
-                self.ball = self.q();
-            }
-        }
-        egui::Panel::left("gimbal_controls")
-            .default_size(330.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| self.scenes(ui, f));
-        self.animate
-    }
-
-    fn controls(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+    fn controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         ui.heading("Gimbal lock");
         ui.label("Three rings, one per Euler angle. Each ring turns about its axis and carries the rings inside it; the plane rides in the innermost.");
         ui.add_space(6.0);
@@ -205,7 +126,7 @@ impl GimbalView {
         ui.horizontal(|ui| {
             ui.label("order");
             let r = order_picker(ui, "gimbal_order", &mut self.order);
-            f.widgets.mark("gimbal:order", r.rect);
+            cx.widgets.mark("gimbal:order", r.rect);
             changed |= r.changed();
             ui.label(
                 egui::RichText::new(if self.order.is_extrinsic() {
@@ -235,13 +156,13 @@ impl GimbalView {
                     .suffix("°")
                     .text(format!("{} about {}", angle_letter(i), axis.letter())),
             );
-            f.widgets
+            cx.widgets
                 .mark(&format!("gimbal:slider-{}", angle_letter(i)), r.rect);
             changed |= r.changed();
         }
         ui.horizontal(|ui| {
             let r = ui.button(format!("b = {hi:.0}° (lock)"));
-            f.widgets.mark("gimbal:lock", r.rect);
+            cx.widgets.mark("gimbal:lock", r.rect);
             if r.clicked() {
                 self.angles[1] = hi;
                 self.animate = false;
@@ -253,7 +174,7 @@ impl GimbalView {
                 changed = true;
             }
             let r = ui.toggle_value(&mut self.animate, "animate b");
-            f.widgets.mark("gimbal:animate", r.rect);
+            cx.widgets.mark("gimbal:animate", r.rect);
         });
         if changed && self.follow {
             self.ball = self.q();
@@ -361,7 +282,7 @@ impl GimbalView {
         });
     }
 
-    fn scenes(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+    fn scenes(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         let w = (ui.available_width() - 12.0) / 2.0;
         let h = (ui.available_height() - 8.0).clamp(240.0, 900.0);
         let q = self.q();
@@ -372,9 +293,9 @@ impl GimbalView {
         ui.horizontal(|ui| {
             // Left: the gimbal.
             let (rect, response) = viewport(ui, egui::vec2(w, h));
-            f.widgets.mark("gimbal:view", rect);
+            cx.widgets.mark("gimbal:view", rect);
             self.orbit.interact(ui, &response);
-            if f.has_3d {
+            if let Some(paint) = cx.painter {
                 let mut scene = Scene::new(10, self.orbit.camera());
                 scene.axes(0.6);
                 let rs = rings(self.order, self.angles.map(rad));
@@ -420,7 +341,7 @@ impl GimbalView {
                     scene.arrow(Vec3::ZERO, lost * len, 0.05, c);
                     scene.arrow(Vec3::ZERO, -lost * len, 0.05, c);
                 }
-                paint_scene(ui, rect, scene);
+                paint(ui, rect, scene);
             }
             caption(
                 ui,
@@ -440,7 +361,7 @@ impl GimbalView {
 
             // Right: the quaternion arcball.
             let (rect, response) = viewport(ui, egui::vec2(w, h));
-            f.widgets.mark("gimbal:arcball", rect);
+            cx.widgets.mark("gimbal:arcball", rect);
             let cam = self.orbit.camera();
             if response.drag_started() {
                 self.drag_from = response
@@ -462,7 +383,7 @@ impl GimbalView {
             if response.drag_stopped() {
                 self.drag_from = None;
             }
-            if f.has_3d {
+            if let Some(paint) = cx.painter {
                 let mut scene = Scene::new(11, cam);
                 scene.axes(0.6);
                 scene.mesh(
@@ -485,7 +406,7 @@ impl GimbalView {
                 ] {
                     scene.arrow(Vec3::ZERO, rotate(self.ball, v) * 1.3, 0.02, c);
                 }
-                paint_scene(ui, rect, scene);
+                paint(ui, rect, scene);
             }
             caption(
                 ui,
@@ -497,8 +418,90 @@ impl GimbalView {
     }
 }
 
+impl View for GimbalView {
+    fn key(&self) -> &'static str {
+        "gimbal"
+    }
+
+    fn title(&self) -> &'static str {
+        "Gimbal lock"
+    }
+
+    fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let q = self.q();
+        vec![
+            (
+                "locked",
+                f64::from(u8::from(euler::is_gimbal_locked(self.order, q))),
+            ),
+            (
+                "lockDistance",
+                f64::from(euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN)),
+            ),
+            ("a", f64::from(self.angles[0])),
+            ("b", f64::from(self.angles[1])),
+            ("c", f64::from(self.angles[2])),
+            ("ballX", f64::from(self.ball.x)),
+            ("ballY", f64::from(self.ball.y)),
+            ("ballZ", f64::from(self.ball.z)),
+            ("ballW", f64::from(self.ball.w)),
+        ]
+    }
+
+    fn params(&self) -> Params {
+        let mut p = Params::default();
+        p.push("order", self.order);
+        p.push("angles", route::join_f32(&self.angles));
+        if !self.follow {
+            p.push("ball", route::join_f32(&self.ball.to_array()));
+        }
+        p
+    }
+
+    fn apply(&mut self, p: &Params) {
+        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
+            self.order = o;
+        }
+        if let Some(a) = p.floats::<3>("angles") {
+            self.angles = a;
+        }
+        if let Some(b) = p
+            .floats::<4>("ball")
+            .and_then(|b| nodrift::quat::normalize(Quat::from_array(b)).ok())
+        {
+            self.ball = b;
+            self.follow = false;
+        } else {
+            self.follow = true;
+            self.ball = self.q();
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        let singular = self.order.singular_middle_angles();
+        if self.animate {
+            self.phase += cx.dt * 0.5;
+            // Ease the middle angle from 0 to the singular value, hold there, come back.
+            let s = ((1.0 - (self.phase).cos()) * 0.5 * 1.25).min(1.0);
+            let target = deg(singular[1]);
+            let start = if self.order.is_proper() { 90.0 } else { 0.0 };
+            self.angles[1] = start + (target - start) * s;
+            if self.follow {
+                self.ball = self.q();
+            }
+        }
+        egui::Panel::left("gimbal_controls")
+            .default_size(330.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
+            });
+        egui::CentralPanel::no_frame().show(ui, |ui| self.scenes(ui, cx));
+        self.animate
+    }
+}
+
 /// The arcball: a point of the viewport onto the unit sphere, in world coordinates.
-fn arcball_vector(rect: egui::Rect, p: egui::Pos2, cam: &crate::render::Camera) -> Vec3 {
+fn arcball_vector(rect: egui::Rect, p: egui::Pos2, cam: &crate::scene::Camera) -> Vec3 {
     let r = rect.width().min(rect.height()) * 0.42;
     let x = (p.x - rect.center().x) / r;
     let y = -(p.y - rect.center().y) / r;

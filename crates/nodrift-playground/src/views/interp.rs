@@ -6,21 +6,20 @@
 //! `nodrift::interp::{slerp, nlerp, squad}`; speeds and lengths from
 //! `nodrift::quat::angle_between`.
 
-use eframe::egui;
 use egui_plot::{Corner, Legend, Line, Plot, PlotPoints, VLine};
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat4, Quat, Vec3};
 
-use crate::app::Frame;
-use crate::mesh::Mesh;
-use crate::render::{Scene, Shading, StaticMesh, paint_scene};
 use crate::route::{self, Params};
+use crate::scene::mesh::Mesh;
+use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::{header_row, order_picker, rad, rgba, rot4, rotate};
+use crate::views::common::{header_row, order_picker, rad, rgba, rot4, rotate};
+use crate::views::{View, ViewContext};
 
 /// How the keys are interpolated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Method {
+pub(crate) enum Method {
     /// Linear interpolation of the three Euler angles.
     EulerLerp,
     /// Spherical linear interpolation.
@@ -57,7 +56,7 @@ const SAMPLES: usize = 240;
 const SPHERE: f32 = 1.25;
 
 /// The Interpolation view.
-pub struct InterpView {
+pub(crate) struct InterpView {
     order: EulerOrder,
     /// Keys as Euler angles in `order`, degrees.
     keys: Vec<[f32; 3]>,
@@ -154,89 +153,18 @@ impl InterpView {
         }
     }
 
-    /// Numbers for the test hook.
-    #[must_use]
-    pub fn hook_state(&self) -> Vec<(&'static str, f64)> {
-        let a = self.analyse();
-        vec![
-            ("t", f64::from(self.t)),
-            ("playing", f64::from(u8::from(self.playing))),
-            ("keys", self.keys.len() as f64),
-            ("geodesic", f64::from(a.geodesic)),
-            ("eulerLength", f64::from(a.lengths[0])),
-            ("slerpLength", f64::from(a.lengths[1])),
-            ("nlerpLength", f64::from(a.lengths[2])),
-            ("squadLength", f64::from(a.lengths[3])),
-        ]
-    }
-
-    /// The shareable parameters.
-    #[must_use]
-    pub fn params(&self) -> Params {
-        let mut p = Params::default();
-        p.push("order", self.order);
-        for (i, k) in self.keys.iter().enumerate() {
-            p.push(["k0", "k1", "k2", "k3"][i], route::join_f32(k));
-        }
-        if !self.playing {
-            p.push_f32("t", self.t);
-        }
-        p
-    }
-
-    /// Applies shared parameters.
-    pub fn apply(&mut self, p: &Params) {
-        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
-            self.order = o;
-        }
-        let keys: Vec<[f32; 3]> = ["k0", "k1", "k2", "k3"]
-            .iter()
-            .map_while(|k| p.floats::<3>(k))
-            .collect();
-        if keys.len() >= 2 {
-            self.keys = keys;
-        }
-        if let Some(t) = p.f32("t") {
-            self.t = t.clamp(0.0, 1.0);
-            self.playing = false;
-        }
-    }
-
-    /// Shows the view; returns whether it animates.
-    pub fn ui(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) -> bool {
-        if !ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(egui::Key::Space)) {
-            self.playing = !self.playing;
-        }
-        if self.playing {
-            self.t += f.dt / self.seconds_per_pass;
-            if self.t > 1.0 {
-                self.t = 0.0;
-            }
-        }
-        egui::Panel::left("interp_controls")
-            .default_size(320.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, f));
-            });
-        let analysis = self.analyse();
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.content(ui, f, &analysis));
-        });
-        self.playing
-    }
-
-    fn controls(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>) {
+    fn controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         ui.heading("Interpolation");
         ui.label("The same keys, four ways. Euler lerp blends the three angles; slerp follows the great circle at constant speed; nlerp follows it at varying speed; squad bends smoothly through every key.");
         ui.add_space(6.0);
         ui.horizontal(|ui| {
             let r = ui.button(if self.playing { "Pause" } else { "Play" });
-            f.widgets.mark("interp:play", r.rect);
+            cx.widgets.mark("interp:play", r.rect);
             if r.clicked() {
                 self.playing = !self.playing;
             }
             let r = ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"));
-            f.widgets.mark("interp:t", r.rect);
+            cx.widgets.mark("interp:t", r.rect);
             if r.dragged() || r.changed() {
                 self.playing = false;
             }
@@ -250,7 +178,7 @@ impl InterpView {
         ui.horizontal(|ui| {
             ui.label("keys as Euler angles, order");
             let r = order_picker(ui, "interp_order", &mut self.order);
-            f.widgets.mark("interp:order", r.rect);
+            cx.widgets.mark("interp:order", r.rect);
         });
         let axes = self.order.axes().map(|a| format!("{a:?}"));
         let mut remove = None;
@@ -275,7 +203,7 @@ impl InterpView {
         }
         if self.keys.len() < 4 {
             let r = ui.button("add key");
-            f.widgets.mark("interp:add-key", r.rect);
+            cx.widgets.mark("interp:add-key", r.rect);
             if r.clicked() {
                 let last = self.keys.last().copied().unwrap_or_default();
                 self.keys
@@ -291,7 +219,7 @@ impl InterpView {
                 };
             }
             let r = ui.button("the long way round");
-            f.widgets.mark("interp:preset-long", r.rect);
+            cx.widgets.mark("interp:preset-long", r.rect);
             if r.clicked() {
                 self.keys = vec![[170.0, 10.0, 0.0], [-170.0, 10.0, 0.0]];
             }
@@ -307,7 +235,7 @@ impl InterpView {
         ui.label(egui::RichText::new("keys: space play/pause").small().weak());
     }
 
-    fn content(&mut self, ui: &mut egui::Ui, f: &mut Frame<'_>, a: &Analysis) {
+    fn content(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>, a: &Analysis) {
         let w = ((ui.available_width() - 18.0) / 4.0).max(120.0);
         let h = w.min(ui.available_height() * 0.5).max(160.0);
         let cur: Vec<Quat> = Method::ALL
@@ -323,9 +251,9 @@ impl InterpView {
         ui.horizontal(|ui| {
             for (mi, m) in Method::ALL.into_iter().enumerate() {
                 let (rect, response) = viewport(ui, egui::vec2(w, h));
-                f.widgets.mark(&format!("interp:view-{mi}"), rect);
+                cx.widgets.mark(&format!("interp:view-{mi}"), rect);
                 self.orbit.interact(ui, &response);
-                if f.has_3d {
+                if let Some(paint) = cx.painter {
                     let mut scene = Scene::new(20 + mi as u32, self.orbit.camera());
                     scene.mesh(
                         StaticMesh::Plane,
@@ -368,7 +296,7 @@ impl InterpView {
                         [0.5, 0.6, 0.8, 0.13],
                         Shading::Glass,
                     );
-                    paint_scene(ui, rect, scene);
+                    paint(ui, rect, scene);
                 }
                 caption(ui, rect, m.name(), m.color());
                 ui.painter().text(
@@ -403,7 +331,7 @@ impl InterpView {
                 }
                 plot.vline(VLine::new("t", f64::from(t)).color(egui::Color32::from_gray(160)));
             });
-        f.widgets.mark("interp:plot", response.response.rect);
+        cx.widgets.mark("interp:plot", response.response.rect);
         ui.add_space(6.0);
         ui.label(egui::RichText::new("Path length against the geodesic").strong());
         egui::Grid::new("lengths")
@@ -444,6 +372,81 @@ impl InterpView {
                 .small()
                 .weak(),
         );
+    }
+}
+
+impl View for InterpView {
+    fn key(&self) -> &'static str {
+        "interpolation"
+    }
+
+    fn title(&self) -> &'static str {
+        "Interpolation"
+    }
+
+    fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let a = self.analyse();
+        vec![
+            ("t", f64::from(self.t)),
+            ("playing", f64::from(u8::from(self.playing))),
+            ("keys", self.keys.len() as f64),
+            ("geodesic", f64::from(a.geodesic)),
+            ("eulerLength", f64::from(a.lengths[0])),
+            ("slerpLength", f64::from(a.lengths[1])),
+            ("nlerpLength", f64::from(a.lengths[2])),
+            ("squadLength", f64::from(a.lengths[3])),
+        ]
+    }
+
+    fn params(&self) -> Params {
+        let mut p = Params::default();
+        p.push("order", self.order);
+        for (i, k) in self.keys.iter().enumerate() {
+            p.push(["k0", "k1", "k2", "k3"][i], route::join_f32(k));
+        }
+        if !self.playing {
+            p.push_f32("t", self.t);
+        }
+        p
+    }
+
+    fn apply(&mut self, p: &Params) {
+        if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
+            self.order = o;
+        }
+        let keys: Vec<[f32; 3]> = ["k0", "k1", "k2", "k3"]
+            .iter()
+            .map_while(|k| p.floats::<3>(k))
+            .collect();
+        if keys.len() >= 2 {
+            self.keys = keys;
+        }
+        if let Some(t) = p.f32("t") {
+            self.t = t.clamp(0.0, 1.0);
+            self.playing = false;
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        if !ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(egui::Key::Space)) {
+            self.playing = !self.playing;
+        }
+        if self.playing {
+            self.t += cx.dt / self.seconds_per_pass;
+            if self.t > 1.0 {
+                self.t = 0.0;
+            }
+        }
+        egui::Panel::left("interp_controls")
+            .default_size(320.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
+            });
+        let analysis = self.analyse();
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| self.content(ui, cx, &analysis));
+        });
+        self.playing
     }
 }
 

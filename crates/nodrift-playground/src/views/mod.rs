@@ -1,95 +1,114 @@
-//! The four views, and small helpers they share.
+//! The views, and the contract between them and the shell (`app.rs`), after egui's demo app:
+//! every view implements [`View`]; the shell keeps the list [`all`] returns, shows one at a
+//! time and hands it a [`ViewContext`] each frame.
+//!
+//! Adding a view: a module here that implements [`View`], one line in [`all`], and its
+//! characters in the font test (`fonts.rs`).
 
-use eframe::egui;
-use nodrift::glam::{Mat4, Quat, Vec3};
+use crate::route::Params;
+use crate::scene::Scene;
 
-pub mod conversions;
-pub mod drift;
-pub mod gimbal;
-pub mod interp;
+pub(crate) mod common;
+pub(crate) mod conversions;
+pub(crate) mod drift;
+pub(crate) mod gimbal;
+pub(crate) mod interp;
 
-/// The rotation matrix of `q` as a 4x4, through `nodrift::quat::to_mat3` (identity for an
-/// invalid `q`, which the views never pass).
-#[must_use]
-pub fn rot4(q: Quat) -> Mat4 {
-    nodrift::quat::to_mat3(q).map_or(Mat4::IDENTITY, Mat4::from_mat3)
+/// One view of the playground: a tab, a URL (`#key?k=v&...`) and what it shows.
+pub(crate) trait View {
+    /// The hash key that selects it (`#drift`), also its name in the test hook.
+    fn key(&self) -> &'static str;
+
+    /// The tab's title.
+    fn title(&self) -> &'static str;
+
+    /// Applies the parameters of a link; unknown or invalid ones are ignored.
+    fn apply(&mut self, params: &Params);
+
+    /// The parameters that bring a link back to the current state.
+    fn params(&self) -> Params;
+
+    /// A few numbers describing the state, for the test hook's `state`.
+    fn hook_state(&self) -> Vec<(&'static str, f64)>;
+
+    /// Frames of the drift simulation this view has run (the test hook's `framesSimulated`);
+    /// 0 for views without a simulator.
+    fn frames_simulated(&self) -> u64 {
+        0
+    }
+
+    /// Shows the view; returns whether it animates (the shell then asks for the next frame).
+    fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool;
 }
 
-/// `q` applied to `v` through `nodrift::quat::rotate_vec3`.
-#[must_use]
-pub fn rotate(q: Quat, v: Vec3) -> Vec3 {
-    nodrift::quat::rotate_vec3(q, v).unwrap_or(v)
+/// The views in tab order; the first one is shown for an empty or unknown hash.
+pub(crate) fn all() -> Vec<Box<dyn View>> {
+    vec![
+        Box::new(drift::DriftView::default()),
+        Box::new(gimbal::GimbalView::default()),
+        Box::new(interp::InterpView::default()),
+        Box::new(conversions::ConversionsView::default()),
+    ]
 }
 
-/// Degrees to radians and back, for the widgets (angles are radians everywhere else).
-#[must_use]
-pub fn rad(deg: f32) -> f32 {
-    deg.to_radians()
+/// The index of the view with hash key `key`; the first view for an unknown key.
+pub(crate) fn find(views: &[Box<dyn View>], key: &str) -> usize {
+    views.iter().position(|v| v.key() == key).unwrap_or(0)
 }
 
-/// Radians to degrees.
-#[must_use]
-pub fn deg(rad: f32) -> f32 {
-    rad.to_degrees()
+/// Draws a scene into a rectangle of a `Ui` (the GPU renderer's paint callback, in the app).
+pub(crate) type ScenePainter = fn(&egui::Ui, egui::Rect, Scene);
+
+/// What a view gets from the shell each frame.
+pub(crate) struct ViewContext<'a> {
+    /// Paints the 3D viewports; `None` without a 3D renderer, and then views build no scenes.
+    pub(crate) painter: Option<ScenePainter>,
+    /// Widget rectangles for the test hook.
+    pub(crate) widgets: &'a mut Widgets,
+    /// Seconds since the last frame.
+    pub(crate) dt: f32,
+    /// A wall clock in milliseconds, for budgeting work within a frame.
+    pub(crate) now_ms: fn() -> f64,
 }
 
-/// A number in scientific notation for error readouts: `0` when exactly zero.
-#[must_use]
-pub fn sci(v: f64) -> String {
-    if v == 0.0 {
-        "0 (exact)".to_owned()
-    } else {
-        format!("{v:.2e}")
+/// Named screen rectangles of widgets, published for the end-to-end tests.
+#[derive(Default)]
+pub(crate) struct Widgets(pub(crate) Vec<(String, egui::Rect)>);
+
+impl Widgets {
+    /// Records a widget's rectangle under a name.
+    pub(crate) fn mark(&mut self, name: &str, rect: egui::Rect) {
+        self.0.push((name.to_owned(), rect));
     }
 }
 
-/// A combo box of the 24 Euler orders.
-pub fn order_picker(
-    ui: &mut egui::Ui,
-    id: &str,
-    order: &mut nodrift::euler::EulerOrder,
-) -> egui::Response {
-    let mut changed = false;
-    let mut r = egui::ComboBox::from_id_salt(id)
-        .selected_text(order.to_string())
-        .width(90.0)
-        .show_ui(ui, |ui| {
-            ui.label(egui::RichText::new("intrinsic (body axes)").weak());
-            for o in nodrift::euler::EulerOrder::ALL
-                .iter()
-                .filter(|o| !o.is_extrinsic())
-            {
-                changed |= ui.selectable_value(order, *o, o.to_string()).changed();
-            }
-            ui.separator();
-            ui.label(egui::RichText::new("extrinsic (world axes)").weak());
-            for o in nodrift::euler::EulerOrder::ALL
-                .iter()
-                .filter(|o| o.is_extrinsic())
-            {
-                changed |= ui.selectable_value(order, *o, o.to_string()).changed();
-            }
-        })
-        .response;
-    if changed {
-        r.mark_changed();
-    }
-    r
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-/// A colour for the scene from an egui colour.
-#[must_use]
-pub fn rgba(c: egui::Color32) -> [f32; 4] {
-    // The scene shader works in linear light and encodes gamma at the end.
-    let [r, g, b, a] = c.to_array();
-    let lin = |v: u8| (f32::from(v) / 255.0).powf(2.2);
-    [lin(r), lin(g), lin(b), f32::from(a) / 255.0]
-}
-
-/// The header row of a results table (an `egui::Grid`): small bold labels, then the row end.
-pub fn header_row(ui: &mut egui::Ui, headers: &[&str]) {
-    for h in headers {
-        ui.label(egui::RichText::new(*h).strong().small());
+    /// The keys are the URLs people share: they must not change.
+    #[test]
+    fn the_views_keep_their_keys_and_titles() {
+        let views = all();
+        let keys: Vec<_> = views.iter().map(|v| v.key()).collect();
+        assert_eq!(keys, ["drift", "gimbal", "interpolation", "conversions"]);
+        let titles: Vec<_> = views.iter().map(|v| v.title()).collect();
+        assert_eq!(
+            titles,
+            [
+                "Matrix drift",
+                "Gimbal lock",
+                "Interpolation",
+                "Conversions"
+            ]
+        );
     }
-    ui.end_row();
+
+    #[test]
+    fn unknown_key_is_the_first_view() {
+        let views = all();
+        assert_eq!(find(&views, "nope"), 0);
+        assert_eq!(find(&views, ""), 0);
+        assert_eq!(find(&views, "conversions"), 3);
+    }
 }

@@ -5,24 +5,22 @@ use std::f32::consts::TAU;
 
 use nodrift::glam::Vec3;
 
-use crate::render::StaticMesh;
-
 /// A vertex: position, normal and colour (linear RGB).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct Vertex {
+pub(crate) struct Vertex {
     /// Position.
-    pub pos: [f32; 3],
+    pub(crate) pos: [f32; 3],
     /// Normal.
-    pub normal: [f32; 3],
+    pub(crate) normal: [f32; 3],
     /// Colour.
-    pub color: [f32; 3],
+    pub(crate) color: [f32; 3],
 }
 
 impl Vertex {
     /// A vertex from vectors.
     #[must_use]
-    pub fn new(pos: Vec3, normal: Vec3, color: [f32; 3]) -> Self {
+    pub(crate) fn new(pos: Vec3, normal: Vec3, color: [f32; 3]) -> Self {
         Self {
             pos: pos.to_array(),
             normal: normal.to_array(),
@@ -33,14 +31,15 @@ impl Vertex {
 
 /// An indexed triangle mesh.
 #[derive(Clone, Debug, Default)]
-pub struct Mesh {
+pub(crate) struct Mesh {
     /// Vertices.
-    pub vertices: Vec<Vertex>,
+    pub(crate) vertices: Vec<Vertex>,
     /// Triangle indices.
-    pub indices: Vec<u32>,
+    pub(crate) indices: Vec<u32>,
 }
 
-const WHITE: [f32; 3] = [1.0, 1.0, 1.0];
+/// White: the static meshes take their colour from the draw.
+pub(crate) const WHITE: [f32; 3] = [1.0, 1.0, 1.0];
 
 impl Mesh {
     fn base(&self) -> u32 {
@@ -57,7 +56,7 @@ impl Mesh {
     }
 
     /// An axis-aligned box.
-    pub fn add_box(&mut self, center: Vec3, half: Vec3, color: [f32; 3]) {
+    pub(crate) fn add_box(&mut self, center: Vec3, half: Vec3, color: [f32; 3]) {
         let faces = [
             (Vec3::X, Vec3::Y, Vec3::Z),
             (Vec3::Y, Vec3::Z, Vec3::X),
@@ -79,7 +78,7 @@ impl Mesh {
     }
 
     /// A cylinder (or a cone when `r1 == 0`) from `a` to `b`, with caps.
-    pub fn add_frustum(
+    pub(crate) fn add_frustum(
         &mut self,
         a: Vec3,
         b: Vec3,
@@ -133,7 +132,14 @@ impl Mesh {
     }
 
     /// A UV sphere.
-    pub fn add_sphere(&mut self, center: Vec3, r: f32, rings: u32, sectors: u32, color: [f32; 3]) {
+    pub(crate) fn add_sphere(
+        &mut self,
+        center: Vec3,
+        r: f32,
+        rings: u32,
+        sectors: u32,
+        color: [f32; 3],
+    ) {
         let base = self.base();
         for i in 0..=rings {
             let phi = i as f32 / rings as f32 * std::f32::consts::PI;
@@ -154,7 +160,7 @@ impl Mesh {
     }
 
     /// A torus around the Z axis.
-    pub fn add_torus(
+    pub(crate) fn add_torus(
         &mut self,
         major: f32,
         minor: f32,
@@ -184,7 +190,7 @@ impl Mesh {
     }
 
     /// A tube of radius `r` along a polyline, with a per-point colour.
-    pub fn add_tube(&mut self, points: &[Vec3], colors: &[[f32; 3]], r: f32, sides: u32) {
+    pub(crate) fn add_tube(&mut self, points: &[Vec3], colors: &[[f32; 3]], r: f32, sides: u32) {
         if points.len() < 2 {
             return;
         }
@@ -224,66 +230,52 @@ impl Mesh {
             }
         }
     }
-}
 
-/// Builds one of the static meshes.
-#[must_use]
-pub fn build(which: StaticMesh) -> Mesh {
-    let mut m = Mesh::default();
-    match which {
-        StaticMesh::Plane => plane(&mut m),
-        StaticMesh::Cube => m.add_box(Vec3::ZERO, Vec3::splat(0.5), WHITE),
-        StaticMesh::Ring => m.add_torus(1.0, 0.035, 96, 12, WHITE),
-        StaticMesh::Sphere => m.add_sphere(Vec3::ZERO, 1.0, 24, 48, WHITE),
-        StaticMesh::Rod => m.add_frustum(Vec3::ZERO, Vec3::Z, 1.0, 1.0, 16, WHITE),
-        StaticMesh::Cone => m.add_frustum(Vec3::ZERO, Vec3::Z, 1.0, 0.0, 20, WHITE),
+    /// The object every view turns: a small aeroplane, nose along +X, wings along Y, fin up
+    /// +Z. Port wing tip red, starboard green (navigation lights), nose orange, so every
+    /// orientation reads at a glance.
+    pub(crate) fn add_plane(&mut self) {
+        let m = self;
+        let body = [0.82, 0.84, 0.88];
+        let nose = [1.0, 0.55, 0.1];
+        let wing = [0.62, 0.68, 0.78];
+        let fin = [0.35, 0.55, 0.95];
+        m.add_frustum(
+            Vec3::new(-0.75, 0.0, 0.0),
+            Vec3::new(0.45, 0.0, 0.0),
+            0.09,
+            0.12,
+            20,
+            body,
+        );
+        m.add_frustum(
+            Vec3::new(0.45, 0.0, 0.0),
+            Vec3::new(0.85, 0.0, 0.0),
+            0.12,
+            0.0,
+            20,
+            nose,
+        );
+        m.add_box(Vec3::new(0.05, 0.0, 0.0), Vec3::new(0.17, 0.62, 0.02), wing);
+        m.add_box(
+            Vec3::new(0.05, 0.66, 0.0),
+            Vec3::new(0.1, 0.05, 0.03),
+            [0.95, 0.2, 0.2],
+        );
+        m.add_box(
+            Vec3::new(0.05, -0.66, 0.0),
+            Vec3::new(0.1, 0.05, 0.03),
+            [0.2, 0.9, 0.3],
+        );
+        m.add_box(
+            Vec3::new(-0.64, 0.0, 0.0),
+            Vec3::new(0.09, 0.24, 0.015),
+            wing,
+        );
+        m.add_box(
+            Vec3::new(-0.64, 0.0, 0.14),
+            Vec3::new(0.1, 0.015, 0.14),
+            fin,
+        );
     }
-    m
-}
-
-/// The object every view turns: a small aeroplane, nose along +X, wings along Y, fin up +Z.
-/// Port wing tip red, starboard green (navigation lights), nose orange, so every orientation
-/// reads at a glance.
-fn plane(m: &mut Mesh) {
-    let body = [0.82, 0.84, 0.88];
-    let nose = [1.0, 0.55, 0.1];
-    let wing = [0.62, 0.68, 0.78];
-    let fin = [0.35, 0.55, 0.95];
-    m.add_frustum(
-        Vec3::new(-0.75, 0.0, 0.0),
-        Vec3::new(0.45, 0.0, 0.0),
-        0.09,
-        0.12,
-        20,
-        body,
-    );
-    m.add_frustum(
-        Vec3::new(0.45, 0.0, 0.0),
-        Vec3::new(0.85, 0.0, 0.0),
-        0.12,
-        0.0,
-        20,
-        nose,
-    );
-    m.add_box(Vec3::new(0.05, 0.0, 0.0), Vec3::new(0.17, 0.62, 0.02), wing);
-    m.add_box(
-        Vec3::new(0.05, 0.66, 0.0),
-        Vec3::new(0.1, 0.05, 0.03),
-        [0.95, 0.2, 0.2],
-    );
-    m.add_box(
-        Vec3::new(0.05, -0.66, 0.0),
-        Vec3::new(0.1, 0.05, 0.03),
-        [0.2, 0.9, 0.3],
-    );
-    m.add_box(
-        Vec3::new(-0.64, 0.0, 0.0),
-        Vec3::new(0.09, 0.24, 0.015),
-        wing,
-    );
-    m.add_box(
-        Vec3::new(-0.64, 0.0, 0.14),
-        Vec3::new(0.1, 0.015, 0.14),
-        fin,
-    );
 }

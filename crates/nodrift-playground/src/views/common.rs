@@ -1,0 +1,90 @@
+//! Small helpers the views share: core calls for drawing, degree/radian widgets, number
+//! formats, the Euler-order picker, table headers.
+
+use nodrift::glam::{Mat4, Quat, Vec3};
+
+/// The rotation matrix of `q` as a 4x4, through `nodrift::quat::to_mat3` (identity for an
+/// invalid `q`, which the views never pass).
+#[must_use]
+pub(crate) fn rot4(q: Quat) -> Mat4 {
+    nodrift::quat::to_mat3(q).map_or(Mat4::IDENTITY, Mat4::from_mat3)
+}
+
+/// `q` applied to `v` through `nodrift::quat::rotate_vec3`.
+#[must_use]
+pub(crate) fn rotate(q: Quat, v: Vec3) -> Vec3 {
+    nodrift::quat::rotate_vec3(q, v).unwrap_or(v)
+}
+
+/// Degrees to radians and back, for the widgets (angles are radians everywhere else).
+#[must_use]
+pub(crate) fn rad(deg: f32) -> f32 {
+    deg.to_radians()
+}
+
+/// Radians to degrees.
+#[must_use]
+pub(crate) fn deg(rad: f32) -> f32 {
+    rad.to_degrees()
+}
+
+/// A number in scientific notation for error readouts: `0` when exactly zero.
+#[must_use]
+pub(crate) fn sci(v: f64) -> String {
+    if v == 0.0 {
+        "0 (exact)".to_owned()
+    } else {
+        format!("{v:.2e}")
+    }
+}
+
+/// A combo box of the 24 Euler orders.
+pub(crate) fn order_picker(
+    ui: &mut egui::Ui,
+    id: &str,
+    order: &mut nodrift::euler::EulerOrder,
+) -> egui::Response {
+    let mut changed = false;
+    let mut r = egui::ComboBox::from_id_salt(id)
+        .selected_text(order.to_string())
+        .width(90.0)
+        .show_ui(ui, |ui| {
+            ui.label(egui::RichText::new("intrinsic (body axes)").weak());
+            for o in nodrift::euler::EulerOrder::ALL
+                .iter()
+                .filter(|o| !o.is_extrinsic())
+            {
+                changed |= ui.selectable_value(order, *o, o.to_string()).changed();
+            }
+            ui.separator();
+            ui.label(egui::RichText::new("extrinsic (world axes)").weak());
+            for o in nodrift::euler::EulerOrder::ALL
+                .iter()
+                .filter(|o| o.is_extrinsic())
+            {
+                changed |= ui.selectable_value(order, *o, o.to_string()).changed();
+            }
+        })
+        .response;
+    if changed {
+        r.mark_changed();
+    }
+    r
+}
+
+/// A colour for the scene from an egui colour.
+#[must_use]
+pub(crate) fn rgba(c: egui::Color32) -> [f32; 4] {
+    // The scene shader works in linear light and encodes gamma at the end.
+    let [r, g, b, a] = c.to_array();
+    let lin = |v: u8| (f32::from(v) / 255.0).powf(2.2);
+    [lin(r), lin(g), lin(b), f32::from(a) / 255.0]
+}
+
+/// The header row of a results table (an `egui::Grid`): small bold labels, then the row end.
+pub(crate) fn header_row(ui: &mut egui::Ui, headers: &[&str]) {
+    for h in headers {
+        ui.label(egui::RichText::new(*h).strong().small());
+    }
+    ui.end_row();
+}

@@ -1,0 +1,261 @@
+//! The drift view's left panel: run, pause and fast-forward, the simulation's parameters,
+//! and the "exaggerate" switch. Any parameter change restarts the simulator.
+
+use nodrift::drift::{self, RotationSource, human_duration};
+use nodrift::glam::Vec3;
+
+use super::{DriftView, Speed, fmt_int};
+// `View` for `frames_simulated`.
+use crate::views::{View as _, ViewContext};
+
+impl DriftView {
+    /// The whole panel.
+    pub(super) fn controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
+        ui.heading("Matrix drift");
+        ui.label("Every frame each strategy sets the rotation of its own 4x4 pose. The naive one reads the scale back from the matrix, so f32 rounding feeds on itself.");
+        ui.add_space(6.0);
+        let mut changed = self.run_controls(ui, cx);
+        changed |= self.parameters(ui);
+        changed |= self.exaggerate_controls(ui, cx);
+        if changed {
+            self.restart();
+        }
+        ui.separator();
+        ui.label(
+            egui::RichText::new("keys: space run/pause · F fast-forward 1M · R reset")
+                .small()
+                .weak(),
+        );
+    }
+
+    /// Run/pause, reset, speed, fast-forward and its progress, and how far the run is.
+    /// Returns whether "Reset" was clicked.
+    fn run_controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            let playing = self.speed != Speed::Paused;
+            let r = ui.button(if playing { "Pause" } else { "Run" });
+            cx.widgets.mark("drift:play", r.rect);
+            if r.clicked() {
+                self.speed = if playing {
+                    Speed::Paused
+                } else {
+                    Speed::Hundred
+                };
+            }
+            let r = ui.button("Reset");
+            cx.widgets.mark("drift:reset", r.rect);
+            if r.clicked() {
+                changed = true;
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label("speed");
+            for s in Speed::ALL.into_iter().skip(1) {
+                ui.selectable_value(&mut self.speed, s, s.label());
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("fast-forward");
+            for (label, n, key) in [
+                ("+100k", 100_000, "drift:ff100k"),
+                ("+1M", 1_000_000, "drift:ff1m"),
+                ("+10M", 10_000_000, "drift:ff10m"),
+            ] {
+                let r = ui.add_enabled(self.fast_forward.is_none(), egui::Button::new(label));
+                cx.widgets.mark(key, r.rect);
+                if r.clicked() {
+                    let now = self.frames_simulated();
+                    self.fast_forward = Some((now, now + n));
+                }
+            }
+        });
+        if let Some((start, target)) = self.fast_forward {
+            let done = self.frames_simulated().saturating_sub(start);
+            let frac = done as f32 / (target - start).max(1) as f32;
+            ui.horizontal(|ui| {
+                let r = ui.add(
+                    egui::ProgressBar::new(frac)
+                        .desired_width(200.0)
+                        .text(format!(
+                            "{} / {} frames",
+                            fmt_int(done),
+                            fmt_int(target - start)
+                        )),
+                );
+                cx.widgets.mark("drift:progress", r.rect);
+                if ui.button("stop").clicked() {
+                    self.fast_forward = None;
+                }
+            });
+        }
+        ui.label(
+            egui::RichText::new(format!(
+                "{} frames simulated · {:.2} M frames/s",
+                fmt_int(self.frames_simulated()),
+                self.sim_rate / 1e6
+            ))
+            .monospace()
+            .small(),
+        );
+        ui.label(
+            egui::RichText::new(format!(
+                "= {} at 60 Hz",
+                human_duration(self.frames_simulated() as f64 / drift::FRAMES_PER_SECOND)
+            ))
+            .small()
+            .weak(),
+        );
+
+        changed
+    }
+
+    /// Scale, turn per frame, axis, rotation source, quantization grid. Returns whether one
+    /// changed.
+    fn parameters(&mut self, ui: &mut egui::Ui) -> bool {
+        let mut changed = false;
+        ui.separator();
+        ui.label(egui::RichText::new("Parameters").strong());
+        egui::Grid::new("drift_params")
+            .num_columns(2)
+            .spacing([8.0, 6.0])
+            .show(ui, |ui| {
+                ui.label("scale");
+                ui.vertical(|ui| {
+                    changed |= ui.checkbox(&mut self.uniform, "uniform").changed();
+                    if self.uniform {
+                        let mut s = self.params.scale.x;
+                        if ui
+                            .add(egui::Slider::new(&mut s, 0.01..=100.0).logarithmic(true))
+                            .changed()
+                        {
+                            self.params.scale = Vec3::splat(s);
+                            changed = true;
+                        }
+                    } else {
+                        ui.horizontal(|ui| {
+                            for c in 0..3 {
+                                changed |= ui
+                                    .add(
+                                        egui::DragValue::new(&mut self.params.scale[c])
+                                            .speed(0.01)
+                                            .range(0.001..=1000.0),
+                                    )
+                                    .changed();
+                            }
+                        });
+                    }
+                });
+                ui.end_row();
+
+                ui.label("turn per frame");
+                let mut d = self.params.angle_per_frame.to_degrees();
+                if ui
+                    .add(
+                        egui::Slider::new(&mut d, 0.001..=10.0)
+                            .logarithmic(true)
+                            .suffix("°"),
+                    )
+                    .changed()
+                {
+                    self.params.angle_per_frame = d.to_radians();
+                    changed = true;
+                }
+                ui.end_row();
+
+                ui.label("axis");
+                ui.vertical(|ui| {
+                    ui.horizontal(|ui| {
+                        for c in 0..3 {
+                            changed |= ui
+                                .add(egui::DragValue::new(&mut self.params.axis[c]).speed(0.02))
+                                .changed();
+                        }
+                    });
+                    ui.horizontal(|ui| {
+                        for (label, a) in [
+                            ("X", Vec3::X),
+                            ("Y", Vec3::Y),
+                            ("Z", Vec3::Z),
+                            ("1,2,3", Vec3::new(1.0, 2.0, 3.0)),
+                        ] {
+                            if ui.small_button(label).clicked() {
+                                self.params.axis = a;
+                                changed = true;
+                            }
+                        }
+                    });
+                });
+                ui.end_row();
+
+                ui.label("rotation source");
+                ui.vertical(|ui| {
+                    let sources = [
+                        (
+                            RotationSource::FreshFromAngle,
+                            "fresh f32 quaternion from the angle",
+                            Some("As an engine makes it: Quat::from_axis_angle in f32 each frame"),
+                        ),
+                        (
+                            RotationSource::FreshFromAngleF64,
+                            "fresh quaternion made in f64",
+                            Some("Computed in f64 and rounded once: unbiased errors, slower drift"),
+                        ),
+                        (
+                            RotationSource::IncrementalProduct,
+                            "incremental product q·Δq",
+                            None,
+                        ),
+                    ];
+                    for (source, label, hover) in sources {
+                        let mut r = ui.radio_value(&mut self.params.source, source, label);
+                        if let Some(hover) = hover {
+                            r = r.on_hover_text(hover);
+                        }
+                        changed |= r.changed();
+                    }
+                });
+                ui.end_row();
+
+                ui.label("quantize grid");
+                changed |= ui
+                    .add(
+                        egui::Slider::new(&mut self.grid_log2, 1..=20)
+                            .custom_formatter(|v, _| format!("1/{}", 1_u64 << (v as u32))),
+                    )
+                    .changed();
+                ui.end_row();
+            });
+
+        changed
+    }
+
+    /// The "exaggerate (not f32!)" switch and its mantissa bits. Returns whether one changed.
+    fn exaggerate_controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        let mut changed = false;
+        ui.separator();
+        let r = ui.checkbox(
+            &mut self.exaggerate,
+            egui::RichText::new("Exaggerate (not f32!)")
+                .strong()
+                .color(egui::Color32::from_rgb(255, 200, 90)),
+        );
+        cx.widgets.mark("drift:exaggerate", r.rect);
+        changed |= r.changed();
+        ui.add_enabled_ui(self.exaggerate, |ui| {
+            changed |= ui
+                .add(egui::Slider::new(&mut self.bits, 2..=22).text("mantissa bits"))
+                .changed();
+        });
+        ui.label(
+            egui::RichText::new(format!(
+                "Rounds every matrix to {} mantissa bits after each frame (f32 has 23, f16 10, bf16 7), so the drift shows in seconds. The results then are NOT the seed's f32 numbers.",
+                self.bits
+            ))
+            .small()
+            .weak(),
+        );
+
+        changed
+    }
+}

@@ -1,0 +1,368 @@
+//! Drift: the seed's experiment, live. `nodrift::drift::Simulator` runs every strategy side by
+//! side; this view only picks parameters, steps it in chunks and draws what it measured.
+//!
+//! - `mod.rs` (here): the view's state, its URL, stepping the simulator within a time budget,
+//!   the layout, and how each strategy is labelled;
+//! - `controls.rs`: the left panel;
+//! - `viewports.rs`: naive and Trs side by side in 3D;
+//! - `plot.rs`: error against frame;
+//! - `table.rs`: the seed's table recomputed, and the strategies' maximum errors.
+
+use nodrift::drift::{Params, RotationSource, Simulator, Strategy};
+use nodrift::glam::Vec3;
+
+use crate::route::{self, Params as HashParams};
+use crate::view3d::Orbit;
+use crate::views::{View, ViewContext};
+
+mod controls;
+mod plot;
+mod table;
+mod viewports;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Speed {
+    Paused,
+    RealTime,
+    Hundred,
+    TenThousand,
+}
+
+impl Speed {
+    const ALL: [Self; 4] = [
+        Self::Paused,
+        Self::RealTime,
+        Self::Hundred,
+        Self::TenThousand,
+    ];
+    const fn frames(self) -> u64 {
+        match self {
+            Self::Paused => 0,
+            Self::RealTime => 1,
+            Self::Hundred => 100,
+            Self::TenThousand => 10_000,
+        }
+    }
+    const fn label(self) -> &'static str {
+        match self {
+            Self::Paused => "pause",
+            Self::RealTime => "×1 (60 Hz)",
+            Self::Hundred => "×100",
+            Self::TenThousand => "×10 000",
+        }
+    }
+    const fn key(self) -> &'static str {
+        match self {
+            Self::Paused => "0",
+            Self::RealTime => "1",
+            Self::Hundred => "100",
+            Self::TenThousand => "10000",
+        }
+    }
+}
+
+/// Colour of a strategy in the plot, the table and the 3D view.
+#[must_use]
+pub(crate) fn strategy_color(s: Strategy) -> egui::Color32 {
+    match s {
+        Strategy::Naive => egui::Color32::from_rgb(240, 90, 80),
+        Strategy::RotationAndScale => egui::Color32::from_rgb(110, 210, 120),
+        Strategy::QuantizedScale => egui::Color32::from_rgb(80, 200, 200),
+        Strategy::GramSchmidt => egui::Color32::from_rgb(245, 170, 60),
+        Strategy::Trs => egui::Color32::from_rgb(110, 150, 255),
+    }
+}
+
+fn strategy_title(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Naive => "naive set_rotation",
+        Strategy::RotationAndScale => "set_rotation_and_scale",
+        Strategy::QuantizedScale => "quantized scale",
+        Strategy::GramSchmidt => "Gram-Schmidt",
+        Strategy::Trs => "Trs (T, R, S apart)",
+    }
+}
+
+fn seed_verdict(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Naive => "seed: drifts",
+        Strategy::RotationAndScale => "seed: correct, user keeps the scale",
+        Strategy::QuantizedScale => "seed: works, still smooth",
+        Strategy::GramSchmidt => "seed: hard for interpolation",
+        Strategy::Trs => "seed: correct (Pose)",
+    }
+}
+
+/// The Drift view.
+pub(crate) struct DriftView {
+    params: Params,
+    uniform: bool,
+    exaggerate: bool,
+    bits: u32,
+    grid_log2: u32,
+    sim: Result<Simulator, nodrift::Error>,
+    speed: Speed,
+    fast_forward: Option<(u64, u64)>,
+    chunk: u64,
+    sim_rate: f64,
+    show_orthogonality: bool,
+    orbit: Orbit,
+}
+
+impl Default for DriftView {
+    fn default() -> Self {
+        let params = Params::default();
+        let mut v = Self {
+            params,
+            uniform: true,
+            exaggerate: false,
+            bits: 10,
+            grid_log2: 10,
+            sim: Simulator::new(params),
+            speed: Speed::Hundred,
+            fast_forward: None,
+            chunk: 2_000,
+            sim_rate: 0.0,
+            show_orthogonality: false,
+            orbit: Orbit::new(Vec3::ZERO, 3.2),
+        };
+        v.restart();
+        v
+    }
+}
+
+impl DriftView {
+    fn restart(&mut self) {
+        self.params.mantissa_bits = self.exaggerate.then_some(self.bits);
+        self.params.quantize_grid = (-(self.grid_log2 as f32)).exp2();
+        self.sim = Simulator::new(self.params);
+        self.fast_forward = None;
+    }
+
+    fn step(&mut self, cx: &ViewContext<'_>) {
+        let Ok(sim) = &mut self.sim else { return };
+        if let Some((_, target)) = self.fast_forward {
+            // Fast-forward in chunks sized to about 10 ms per UI frame.
+            let budget = 10.0;
+            let start = (cx.now_ms)();
+            let mut done = 0;
+            while sim.frames_done() < target {
+                let n = self.chunk.min(target - sim.frames_done());
+                let t0 = (cx.now_ms)();
+                sim.step(n);
+                done += n;
+                let spent = ((cx.now_ms)() - t0).max(0.01);
+                // Aim each chunk at about 2 ms.
+                let ideal = (n as f64 * 2.0 / spent) as u64;
+                self.chunk = ideal.clamp(500, 5_000_000);
+                if (cx.now_ms)() - start > budget {
+                    break;
+                }
+            }
+            let spent = ((cx.now_ms)() - start).max(0.01);
+            self.sim_rate = done as f64 / spent * 1000.0;
+            if sim.frames_done() >= target {
+                self.fast_forward = None;
+            }
+        } else {
+            let n = self.speed.frames();
+            if n > 0 {
+                let t0 = (cx.now_ms)();
+                sim.step(n);
+                let spent = ((cx.now_ms)() - t0).max(0.001);
+                self.sim_rate = n as f64 / spent * 1000.0;
+            }
+        }
+    }
+
+    /// The right side: 3D, plot, tables.
+    fn results(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
+        let Ok(sim) = &self.sim else { return };
+        let full = ui.available_width();
+        let h3d = (ui.available_height() * 0.36).clamp(200.0, 340.0);
+        viewports::show(ui, cx, &mut self.orbit, sim, full, h3d);
+        plot::show(ui, cx, sim, &mut self.show_orthogonality);
+        ui.add_space(6.0);
+        table::seed_table(ui, sim, self.exaggerate.then_some(self.bits));
+        ui.add_space(6.0);
+        table::summary(ui, sim);
+    }
+}
+
+impl View for DriftView {
+    fn key(&self) -> &'static str {
+        "drift"
+    }
+
+    fn title(&self) -> &'static str {
+        "Matrix drift"
+    }
+
+    fn frames_simulated(&self) -> u64 {
+        self.sim.as_ref().map_or(0, Simulator::frames_done)
+    }
+
+    fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let mut v = vec![
+            (
+                "running",
+                f64::from(u8::from(
+                    self.speed != Speed::Paused || self.fast_forward.is_some(),
+                )),
+            ),
+            ("exaggerate", f64::from(u8::from(self.exaggerate))),
+            ("simRate", self.sim_rate),
+        ];
+        if let Ok(sim) = &self.sim {
+            v.push(("naiveMaxError", sim.result(Strategy::Naive).max_scale_error));
+            v.push(("trsMaxError", sim.result(Strategy::Trs).max_scale_error));
+        }
+        if let Some((start, target)) = self.fast_forward {
+            let done = self.frames_simulated().saturating_sub(start) as f64;
+            v.push(("fastForward", done / (target - start).max(1) as f64));
+        }
+        v
+    }
+
+    fn params(&self) -> HashParams {
+        let mut p = HashParams::default();
+        let s = self.params.scale;
+        if self.uniform {
+            p.push_f32("scale", s.x);
+        } else {
+            p.push("scale", route::join_f32(&s.to_array()));
+        }
+        p.push_f32("deg", self.params.angle_per_frame.to_degrees());
+        p.push("axis", route::join_f32(&self.params.axis.to_array()));
+        p.push("source", self.params.source.name());
+        p.push("grid", self.grid_log2);
+        if self.exaggerate {
+            p.push("bits", self.bits);
+        }
+        p.push("speed", self.speed.key());
+        p
+    }
+
+    fn apply(&mut self, p: &HashParams) {
+        if let Some(s) = p.floats::<3>("scale") {
+            self.params.scale = Vec3::from_array(s);
+            self.uniform = s[0] == s[1] && s[1] == s[2];
+        } else if let Some(s) = p.f32("scale") {
+            self.params.scale = Vec3::splat(s);
+            self.uniform = true;
+        }
+        if let Some(d) = p.f32("deg") {
+            self.params.angle_per_frame = d.to_radians();
+        }
+        if let Some(a) = p.floats::<3>("axis") {
+            self.params.axis = Vec3::from_array(a);
+        }
+        if let Some(source) = p.get::<RotationSource>("source") {
+            self.params.source = source;
+        }
+        if let Some(g) = p.get::<u32>("grid") {
+            self.grid_log2 = g.clamp(1, 20);
+        }
+        if let Some(b) = p.get::<u32>("bits") {
+            self.exaggerate = true;
+            self.bits = b.clamp(2, 22);
+        } else {
+            self.exaggerate = false;
+        }
+        if let Some(s) = p
+            .raw("speed")
+            .and_then(|k| Speed::ALL.into_iter().find(|s| s.key() == k))
+        {
+            self.speed = s;
+        }
+        self.restart();
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        if !ui.ctx().egui_wants_keyboard_input() {
+            let (space, key_f, key_r) = ui.input(|i| {
+                (
+                    i.key_pressed(egui::Key::Space),
+                    i.key_pressed(egui::Key::F),
+                    i.key_pressed(egui::Key::R),
+                )
+            });
+            if space {
+                self.speed = if self.speed == Speed::Paused {
+                    Speed::Hundred
+                } else {
+                    Speed::Paused
+                };
+            }
+            if key_f && self.fast_forward.is_none() {
+                let now = self.frames_simulated();
+                self.fast_forward = Some((now, now + 1_000_000));
+            }
+            if key_r {
+                self.restart();
+            }
+        }
+        self.step(cx);
+
+        egui::Panel::left("drift_controls")
+            .default_size(310.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
+            });
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| match &self.sim {
+                Err(e) => {
+                    ui.colored_label(
+                        egui::Color32::LIGHT_RED,
+                        format!("nodrift rejected the parameters: {e}"),
+                    );
+                }
+                Ok(_) => self.results(ui, cx),
+            });
+        });
+        self.speed != Speed::Paused || self.fast_forward.is_some()
+    }
+}
+
+/// `1234567` as `1 234 567`.
+#[must_use]
+pub(crate) fn fmt_int(n: u64) -> String {
+    let s = n.to_string();
+    let mut out = String::new();
+    for (i, ch) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(ch);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats() {
+        assert_eq!(fmt_int(1_234_567), "1,234,567");
+        assert_eq!(fmt_int(12), "12");
+        assert_eq!(plot::pow10_label(3.0), "1e3");
+        assert_eq!(plot::pow10_label(2.5), "");
+    }
+
+    #[test]
+    fn hash_round_trip() {
+        let mut v = DriftView::default();
+        let mut p = HashParams::default();
+        p.push("scale", "2");
+        p.push("bits", "8");
+        p.push("deg", "0.5");
+        v.apply(&p);
+        assert!(v.exaggerate);
+        assert_eq!(v.bits, 8);
+        let back = v.params();
+        assert_eq!(back.raw("bits"), Some("8"));
+        assert_eq!(back.raw("scale"), Some("2"));
+        assert_eq!(back.raw("deg"), Some("0.5"));
+    }
+}
