@@ -86,29 +86,60 @@ impl Widgets {
 mod tests {
     use super::*;
 
+    // No `all()` here: its `Box<dyn View>`s would make every view's widgets reachable, and the
+    // test binary would compile all of egui's UI code for them (seconds on every test run).
+
     /// The keys are the URLs people share: they must not change.
     #[test]
     fn the_views_keep_their_keys_and_titles() {
-        let views = all();
-        let keys: Vec<_> = views.iter().map(|v| v.key()).collect();
-        assert_eq!(keys, ["drift", "gimbal", "interpolation", "conversions"]);
-        let titles: Vec<_> = views.iter().map(|v| v.title()).collect();
+        let names = [
+            name_of(&drift::DriftView::default()),
+            name_of(&gimbal::GimbalView::default()),
+            name_of(&interp::InterpView::default()),
+            name_of(&conversions::ConversionsView::default()),
+        ];
         assert_eq!(
-            titles,
+            names,
             [
-                "Matrix drift",
-                "Gimbal lock",
-                "Interpolation",
-                "Conversions"
+                ("drift", "Matrix drift"),
+                ("gimbal", "Gimbal lock"),
+                ("interpolation", "Interpolation"),
+                ("conversions", "Conversions"),
             ]
         );
     }
 
+    fn name_of(view: &impl View) -> (&'static str, &'static str) {
+        (view.key(), view.title())
+    }
+
+    /// A view that is only a key.
+    struct Stub(&'static str);
+
+    impl View for Stub {
+        fn key(&self) -> &'static str {
+            self.0
+        }
+        fn title(&self) -> &'static str {
+            self.0
+        }
+        fn apply(&mut self, _: &Params) {}
+        fn params(&self) -> Params {
+            Params::default()
+        }
+        fn hook_state(&self) -> Vec<(&'static str, f64)> {
+            Vec::new()
+        }
+        fn ui(&mut self, _: &mut egui::Ui, _: &mut ViewContext<'_>) -> bool {
+            false
+        }
+    }
+
     #[test]
     fn unknown_key_is_the_first_view() {
-        let views = all();
+        let views: Vec<Box<dyn View>> = vec![Box::new(Stub("a")), Box::new(Stub("b"))];
+        assert_eq!(find(&views, "b"), 1);
         assert_eq!(find(&views, "nope"), 0);
         assert_eq!(find(&views, ""), 0);
-        assert_eq!(find(&views, "conversions"), 3);
     }
 }
