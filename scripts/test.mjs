@@ -18,7 +18,7 @@ run("cargo", ["clippy", "--workspace", "--all-targets", ...wasm, "--", "-D", "wa
 let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
 passed += await browserTests("crates/nodrift");
 // The playground's unit tests (routes, gimbal rings, font coverage), natively.
-passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib"]));
+passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features"]));
 
 for (const part of ["scripts/test-package.mjs", "scripts/test-playground.mjs"]) {
   if (existsSync(join(root, part))) passed += countPassed(await runTee("node", [part]));
