@@ -13,7 +13,7 @@
 //!
 //! Where things are:
 //!
-//! - `views/`: the four views, each a [`views::View`] (state, URL parameters, widgets), and
+//! - `views/`: the four views, each a `views::View` (state, URL parameters, widgets), and
 //!   the per-frame `ViewContext` the shell hands them; `views/common.rs` for shared helpers;
 //! - `scene/`: what the 3D viewports draw (`mod.rs`), the meshes (`mesh.rs`), and the wgpu
 //!   renderer (`gpu.rs` and `scene.wgsl`);

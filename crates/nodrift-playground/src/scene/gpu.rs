@@ -17,7 +17,7 @@ use super::{Draw, Geometry, Scene, Shading, StaticMesh};
 /// The depth buffer format the renderer's pipelines use (24 bits).
 pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 
-/// Depth bits to ask eframe for, matching [`DEPTH_FORMAT`].
+/// Depth bits to ask eframe for, matching `DEPTH_FORMAT`.
 pub const DEPTH_BITS: u8 = 24;
 
 /// Paints `scene` into `rect` of `ui` (a background fill now, the GPU work in the callback).
