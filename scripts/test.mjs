@@ -20,7 +20,7 @@ run("cargo", ["doc", "--workspace", "--no-deps", ...wasm], { env: { ...process.e
 let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
 passed += await browserTests("crates/nodrift", { rustflags: "-C target-feature=+simd128", targetSuffix: "browser-simd" });
 // The playground's unit tests (routes, gimbal rings, font coverage), natively.
-passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib"]));
+passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features"]));
 
 // A suite whose script is missing fails here (node cannot load it) instead of being skipped.
 for (const part of ["scripts/test-package.mjs", "scripts/test-playground.mjs"]) {
