@@ -9,7 +9,7 @@ run("node", ["scripts/setup.mjs"]);
 
 // Formatting and lints, natively and for the wasm target (the crates compile differently there).
 run("cargo", ["fmt", "--all", "--check"]);
-run("cargo", ["clippy", "--workspace", "--all-targets", "--exclude", "nodrift-playground", "--", "-D", "warnings"]);
+run("cargo", ["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
 run("cargo", ["clippy", "--workspace", "--all-targets", ...wasm, "--", "-D", "warnings"]);
 // Every doc comment and intra-doc link of the workspace, for the wasm target every crate builds
 // for (the dependencies' metadata is the clippy run's).
