@@ -30,6 +30,15 @@ async function countingServer() {
   return { server, url, log };
 }
 
+/** Slows the page's network to 8 Mbit/s, so that the loading bar moves through many steps. */
+async function throttle(page) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send("Network.enable");
+  await cdp.send("Network.emulateNetworkConditions", {
+    offline: false, latency: 20, downloadThroughput: 1_000_000, uploadThroughput: -1,
+  });
+}
+
 /** Records every text and bar width the loading overlay shows, from the first script on. */
 function watchOverlay(page) {
   return page.addInitScript(() => {
@@ -60,12 +69,7 @@ test("serving: a compressed first load, the bar within 100 %, then a reload with
   const { server, url, log } = await countingServer();
   try {
     await watchOverlay(page);
-    // Slow enough (8 Mbit/s) that the bar moves through many steps.
-    const cdp = await page.context().newCDPSession(page);
-    await cdp.send("Network.enable");
-    await cdp.send("Network.emulateNetworkConditions", {
-      offline: false, latency: 20, downloadThroughput: 1_000_000, uploadThroughput: -1,
-    });
+    await throttle(page);
 
     // First visit.
     await open(page, `${url}#drift`, { timeout: 120_000 });
@@ -125,11 +129,7 @@ test("serving: without a published size (an older build's layout) the bar is ind
   const { server, url } = await serve(tmp, 0);
   try {
     await watchOverlay(page);
-    const cdp = await page.context().newCDPSession(page);
-    await cdp.send("Network.enable");
-    await cdp.send("Network.emulateNetworkConditions", {
-      offline: false, latency: 20, downloadThroughput: 1_000_000, uploadThroughput: -1,
-    });
+    await throttle(page);
     await open(page, `${url}#drift`, { timeout: 120_000 });
     const dl = await page.evaluate(() => window.__nodriftDownload);
     const seen = await page.evaluate(() => window.__overlaySeen);

@@ -143,25 +143,43 @@ impl NodeTrs {
 
 /// The checks of [`NodeTrs::check`], on raw parts, with the argument names to report.
 fn check_parts(t: [f64; 3], q: [f32; 4], s: [f32; 3], names: [&'static str; 3]) -> Result<()> {
+    check_translation(t, names[0])?;
+    check_rotation(q, names[1])?;
+    check_scale(s, names[2])
+}
+
+/// A local translation: finite, and within the range of `f32`.
+fn check_translation(t: [f64; 3], arg: &'static str) -> Result<()> {
     if !t.iter().all(|v| v.is_finite()) {
-        return Err(Error::NonFinite { arg: names[0] });
+        return Err(Error::NonFinite { arg });
     }
     if !t.iter().all(|v| v.abs() <= f64::from(f32::MAX)) {
         return Err(Error::OutOfRange {
-            arg: names[0],
+            arg,
             expected: "components within the range of f32 (about 3.4e38)",
         });
     }
+    Ok(())
+}
+
+/// A local rotation: finite and of non-zero length.
+fn check_rotation(q: [f32; 4], arg: &'static str) -> Result<()> {
     if !q.iter().all(|v| v.is_finite()) {
-        return Err(Error::NonFinite { arg: names[1] });
+        return Err(Error::NonFinite { arg });
     }
     if q.iter().map(|&v| f64::from(v) * f64::from(v)).sum::<f64>() == 0.0 {
-        return Err(Error::ZeroLength { arg: names[1] });
-    }
-    if !s.iter().all(|v| v.is_finite()) {
-        return Err(Error::NonFinite { arg: names[2] });
+        return Err(Error::ZeroLength { arg });
     }
     Ok(())
+}
+
+/// A local scale: finite.
+fn check_scale(s: [f32; 3], arg: &'static str) -> Result<()> {
+    if s.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::NonFinite { arg })
+    }
 }
 
 /// A scene hierarchy: local TRS per node, world transforms in `f64`, dirty tracking. See the
@@ -435,12 +453,7 @@ impl TransformTree {
     /// As [`TransformTree::set_local`].
     pub fn set_translation(&mut self, id: u32, translation: DVec3) -> Result<()> {
         let s = self.slot("id", id)?;
-        check_parts(
-            translation.to_array(),
-            [0.0, 0.0, 0.0, 1.0],
-            [1.0; 3],
-            ["translation", "rotation", "scale"],
-        )?;
+        check_translation(translation.to_array(), "translation")?;
         let i = id as usize;
         self.translations[3 * i..3 * i + 3].copy_from_slice(&translation.to_array());
         self.mark_pos(s + 1);
@@ -455,12 +468,7 @@ impl TransformTree {
     /// As [`TransformTree::set_local`].
     pub fn set_rotation(&mut self, id: u32, rotation: Quat) -> Result<()> {
         let s = self.slot("id", id)?;
-        check_parts(
-            [0.0; 3],
-            rotation.to_array(),
-            [1.0; 3],
-            ["translation", "rotation", "scale"],
-        )?;
+        check_rotation(rotation.to_array(), "rotation")?;
         let i = id as usize;
         self.rotations[4 * i..4 * i + 4].copy_from_slice(&rotation.to_array());
         self.mark_pos(s + 1);
@@ -474,12 +482,7 @@ impl TransformTree {
     /// As [`TransformTree::set_local`].
     pub fn set_scale(&mut self, id: u32, scale: Vec3) -> Result<()> {
         let s = self.slot("id", id)?;
-        check_parts(
-            [0.0; 3],
-            [0.0, 0.0, 0.0, 1.0],
-            scale.to_array(),
-            ["translation", "rotation", "scale"],
-        )?;
+        check_scale(scale.to_array(), "scale")?;
         let i = id as usize;
         self.scales[3 * i..3 * i + 3].copy_from_slice(&scale.to_array());
         self.mark_pos(s + 1);

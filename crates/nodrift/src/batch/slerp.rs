@@ -237,7 +237,7 @@ fn groups(
         }
     }
     if !o1.is_empty() {
-        let pad: [f32; 32] = core::array::from_fn(|i| if i % 4 == 3 { 1.0 } else { 0.0 });
+        let pad: [f32; 32] = core::array::from_fn(|i| super::IDENTITY4[i % 16]);
         let (a, b) = (super::padded(a1, pad), super::padded(b1, pad));
         let mut o = [0.0; 32];
         f(8 * o8.len(), &a, &b, &mut o, o1.len() / 4)?;
