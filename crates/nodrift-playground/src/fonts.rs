@@ -53,6 +53,7 @@ mod tests {
             include_str!("views/drift/viewports.rs"),
             include_str!("views/gimbal.rs"),
             include_str!("views/interp.rs"),
+            include_str!("views/worlds.rs"),
         ];
         let ctx = egui::Context::default();
         install(&ctx);

@@ -1,8 +1,9 @@
 //! # nodrift playground
 //!
 //! An eframe app (egui on wgpu) that shows, live, what `nodrift` is for: matrix drift (the
-//! seed's experiment), gimbal lock, Euler-angle versus quaternion interpolation, and the
-//! conversions between quaternions, axis-angle, Euler angles and matrices.
+//! seed's experiment), gimbal lock, Euler-angle versus quaternion interpolation, the
+//! conversions between quaternions, axis-angle, Euler angles and matrices, and a
+//! `TransformTree` far from the origin (f32 world matrices against anchored ones).
 //!
 //! Every number and every orientation on screen comes from the `nodrift` core crate; the
 //! playground only builds meshes, cameras and widgets around it.
@@ -13,7 +14,7 @@
 //!
 //! Where things are:
 //!
-//! - `views/`: the four views, each a `views::View` (state, URL parameters, widgets), and
+//! - `views/`: the five views, each a `views::View` (state, URL parameters, widgets), and
 //!   the per-frame `ViewContext` the shell hands them; `views/common.rs` for shared helpers;
 //! - `scene/`: what the 3D viewports draw (`mod.rs`), the meshes (`mesh.rs`), and the wgpu
 //!   renderer (`gpu.rs` and `scene.wgsl`);

@@ -13,6 +13,7 @@ pub(crate) mod conversions;
 pub(crate) mod drift;
 pub(crate) mod gimbal;
 pub(crate) mod interp;
+pub(crate) mod worlds;
 
 /// One view of the playground: a tab, a URL (`#key?k=v&...`) and what it shows.
 pub(crate) trait View {
@@ -48,6 +49,7 @@ pub(crate) fn all() -> Vec<Box<dyn View>> {
         Box::new(gimbal::GimbalView::default()),
         Box::new(interp::InterpView::default()),
         Box::new(conversions::ConversionsView::default()),
+        Box::new(worlds::WorldsView::default()),
     ]
 }
 
@@ -97,6 +99,7 @@ mod tests {
             name_of(&gimbal::GimbalView::default()),
             name_of(&interp::InterpView::default()),
             name_of(&conversions::ConversionsView::default()),
+            name_of(&worlds::WorldsView::default()),
         ];
         assert_eq!(
             names,
@@ -105,6 +108,7 @@ mod tests {
                 ("gimbal", "Gimbal lock"),
                 ("interpolation", "Interpolation"),
                 ("conversions", "Conversions"),
+                ("worlds", "Large worlds"),
             ]
         );
     }

@@ -1,0 +1,709 @@
+//! Large worlds: a small robot arm in a `nodrift::tree::TransformTree`, far from the origin,
+//! drawn twice. Left: plain `f32` world matrices (`world_matrix(id, 0)`), with the camera
+//! position subtracted in `f32` afterwards, the way an engine does it. Right: nodrift's anchored
+//! matrices (`world_matrix(id, camera)`: the camera subtracted in `f64`, then rounded once).
+//!
+//! The errors are each path's node positions against the tree's `f64` world transforms
+//! (`world_affine`), relative to the camera.
+
+use nodrift::glam::{DVec3, Mat4, Quat, Vec3, Vec4};
+use nodrift::tree::{NodeTrs, TransformTree};
+
+use crate::route::Params;
+use crate::scene::{Camera, Scene, Shading, StaticMesh};
+use crate::view3d::{Orbit, caption, viewport};
+use crate::views::{View, ViewContext};
+
+/// The distance range of the slider, the URL and the plot, metres.
+const MIN_DISTANCE: f64 = 1.0;
+/// See [`MIN_DISTANCE`].
+const MAX_DISTANCE: f64 = 1.0e8;
+/// The default distance: 10^7 m, where `f32` positions are quantized to 1 m.
+const DEFAULT_DISTANCE: f64 = 1.0e7;
+/// The point the camera orbits, relative to the arm's base.
+const TARGET: Vec3 = Vec3::new(0.0, 0.0, 3.5);
+/// The camera's default distance from [`TARGET`].
+const CAMERA_DISTANCE: f32 = 18.0;
+/// Animation phases the plot's errors are the maximum over.
+const PHASES: usize = 8;
+/// Plot samples per decade of distance.
+const PER_DECADE: usize = 4;
+/// log10 of the plot's floor: an error of exactly 0 is drawn there.
+const FLOOR: f64 = -9.0;
+/// Frames the update-time median is taken over.
+const TIMING_FRAMES: usize = 31;
+
+/// The direction from the origin to the arm: every coordinate non-zero, so that none is exact.
+fn direction() -> DVec3 {
+    DVec3::new(0.8, 0.52, 0.3).normalize()
+}
+
+/// The arm's nodes: a pad, a turntable, shoulder, elbow, wrist, hand (each the parent of the
+/// next).
+const NODES: usize = 6;
+
+/// The arm in a transform tree.
+pub(crate) struct Arm {
+    tree: TransformTree,
+    ids: [u32; NODES],
+}
+
+/// Each path's largest position error over the arm's nodes, metres.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Errors {
+    /// `f32` world matrices, camera subtracted in `f32`.
+    pub(crate) plain: f64,
+    /// Anchored at the camera (subtracted in `f64`).
+    pub(crate) anchored: f64,
+}
+
+impl Errors {
+    fn max(self, o: Self) -> Self {
+        Self {
+            plain: self.plain.max(o.plain),
+            anchored: self.anchored.max(o.anchored),
+        }
+    }
+}
+
+fn rotation(axis: Vec3, angle: f32) -> Quat {
+    nodrift::quat::from_axis_angle(axis, angle).unwrap_or(Quat::IDENTITY)
+}
+
+impl Arm {
+    /// The arm with its pad at `distance` from the origin, in the pose of `phase`.
+    pub(crate) fn new(distance: f64, phase: f32) -> Result<Self, nodrift::Error> {
+        let mut tree = TransformTree::new(NODES)?;
+        let offsets = [
+            direction() * distance,
+            DVec3::ZERO,
+            DVec3::new(0.0, 0.0, 1.2),
+            DVec3::new(0.0, 0.0, 4.0),
+            DVec3::new(0.0, 0.0, 3.5),
+            DVec3::new(0.0, 0.0, 1.4),
+        ];
+        let mut ids = [0; NODES];
+        let mut parent = None;
+        for (id, t) in ids.iter_mut().zip(offsets) {
+            *id = tree.add(parent, NodeTrs::from_translation(t))?;
+            parent = Some(*id);
+        }
+        let mut arm = Self { tree, ids };
+        arm.set_pose(phase)?;
+        arm.tree.update();
+        Ok(arm)
+    }
+
+    /// Moves the pad to `distance` from the origin.
+    pub(crate) fn set_distance(&mut self, distance: f64) -> Result<(), nodrift::Error> {
+        self.tree
+            .set_translation(self.ids[0], direction() * distance)
+    }
+
+    /// Sets the joints' rotations for an animation phase (seconds).
+    pub(crate) fn set_pose(&mut self, p: f32) -> Result<(), nodrift::Error> {
+        let joints = [
+            rotation(Vec3::Z, 0.4 * p),
+            rotation(Vec3::Y, 0.5 + 0.35 * (0.8 * p).sin()),
+            rotation(Vec3::Y, 1.0 + 0.45 * (1.1 * p + 1.0).sin()),
+            rotation(Vec3::Y, 0.6 * (1.5 * p).sin()),
+            rotation(Vec3::Z, 1.2 * p),
+        ];
+        for (&id, q) in self.ids[1..].iter().zip(joints) {
+            self.tree.set_rotation(id, q)?;
+        }
+        Ok(())
+    }
+
+    /// The world position of the pad (`f64`).
+    pub(crate) fn center(&mut self) -> DVec3 {
+        self.tree
+            .world_affine(self.ids[0])
+            .map_or(DVec3::ZERO, |a| a.translation)
+    }
+
+    /// Node `k`'s matrix relative to `camera`, both ways: plain `f32` world matrix minus the
+    /// camera in `f32`, and anchored at the camera.
+    fn matrices(&mut self, k: usize, camera: DVec3) -> (Mat4, Mat4) {
+        let id = self.ids[k];
+        let mut plain = self
+            .tree
+            .world_matrix(id, DVec3::ZERO)
+            .unwrap_or(Mat4::IDENTITY);
+        plain.w_axis -= camera.as_vec3().extend(0.0);
+        let anchored = self.tree.world_matrix(id, camera).unwrap_or(Mat4::IDENTITY);
+        (plain, anchored)
+    }
+
+    /// Each path's largest position error over the nodes, seen from `camera`.
+    pub(crate) fn errors(&mut self, camera: DVec3) -> Errors {
+        let mut e = Errors::default();
+        for k in 0..NODES {
+            let truth = self
+                .tree
+                .world_affine(self.ids[k])
+                .map_or(DVec3::ZERO, |a| a.translation)
+                - camera;
+            let (plain, anchored) = self.matrices(k, camera);
+            let err = |m: Mat4| (m.w_axis.truncate().as_dvec3() - truth).length();
+            e = e.max(Errors {
+                plain: err(plain),
+                anchored: err(anchored),
+            });
+        }
+        e
+    }
+
+    /// Times `reps` frames of work (set the five rotations, `update()`); milliseconds.
+    fn time_updates(&mut self, phase: f32, reps: u32, now_ms: fn() -> f64) -> f64 {
+        let t0 = now_ms();
+        for _ in 0..reps {
+            let _ = self.set_pose(phase);
+            self.tree.update();
+        }
+        now_ms() - t0
+    }
+}
+
+/// The errors at `distance`, the maximum over [`PHASES`] poses, with the camera at
+/// `eye` from the pad.
+pub(crate) fn sampled_errors(distance: f64, eye: DVec3) -> Errors {
+    let Ok(mut arm) = Arm::new(distance, 0.0) else {
+        return Errors::default();
+    };
+    let mut e = Errors::default();
+    for i in 0..PHASES {
+        let _ = arm.set_pose(i as f32 * 1.7);
+        let camera = arm.center() + eye;
+        e = e.max(arm.errors(camera));
+    }
+    e
+}
+
+/// The plot's curve: `(log10 distance, errors)` from 10^0 to 10^8 m.
+pub(crate) fn error_curve(eye: DVec3) -> Vec<(f64, Errors)> {
+    let decades = (MAX_DISTANCE / MIN_DISTANCE).log10().round() as usize;
+    (0..=decades * PER_DECADE)
+        .map(|i| {
+            let x = i as f64 / PER_DECADE as f64;
+            (x, sampled_errors(MIN_DISTANCE * 10f64.powf(x), eye))
+        })
+        .collect()
+}
+
+/// The default camera's eye relative to the pad.
+fn default_eye() -> DVec3 {
+    Orbit::new(TARGET, CAMERA_DISTANCE).camera().eye.as_dvec3()
+}
+
+/// The median of some values (0 for none).
+pub(crate) fn median(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// A distance for the URL: four significant digits (`1e7`, `2.5e3`).
+pub(crate) fn format_distance(d: f64) -> String {
+    let s = format!("{d:.3e}");
+    match s.split_once('e') {
+        Some((m, e)) => {
+            let m = if m.contains('.') {
+                m.trim_end_matches('0').trim_end_matches('.')
+            } else {
+                m
+            };
+            format!("{m}e{e}")
+        }
+        None => s,
+    }
+}
+
+/// The Large worlds view.
+pub(crate) struct WorldsView {
+    distance: f64,
+    paused: bool,
+    phase: f32,
+    arm: Option<Arm>,
+    orbit: Orbit,
+    /// The plot's curve (computed once: it does not depend on the state).
+    curve: Vec<(f64, Errors)>,
+    /// [`sampled_errors`] at `distance`, and the distance it is for.
+    sampled: (f64, Errors),
+    /// This frame's errors, as drawn.
+    now: Errors,
+    /// Milliseconds per frame of tree work, recent frames.
+    timings: Vec<f64>,
+    reps: u32,
+}
+
+impl Default for WorldsView {
+    fn default() -> Self {
+        Self {
+            distance: DEFAULT_DISTANCE,
+            paused: false,
+            phase: 0.0,
+            arm: Arm::new(DEFAULT_DISTANCE, 0.0).ok(),
+            orbit: Orbit::new(TARGET, CAMERA_DISTANCE),
+            curve: Vec::new(),
+            sampled: (f64::NAN, Errors::default()),
+            now: Errors::default(),
+            timings: Vec::new(),
+            reps: 100,
+        }
+    }
+}
+
+impl WorldsView {
+    /// Sets the distance (clamped to the slider's range) and moves the arm there.
+    fn set_distance(&mut self, d: f64) {
+        self.distance = if d.is_finite() {
+            d.clamp(MIN_DISTANCE, MAX_DISTANCE)
+        } else {
+            DEFAULT_DISTANCE
+        };
+        if let Some(arm) = &mut self.arm {
+            let _ = arm.set_distance(self.distance);
+        }
+    }
+
+    /// The sampled errors at the current distance (recomputed when it changed).
+    fn sampled(&mut self) -> Errors {
+        if self.sampled.0 != self.distance {
+            self.sampled = (self.distance, sampled_errors(self.distance, default_eye()));
+        }
+        self.sampled.1
+    }
+
+    /// The frame's tree work: the pose, `update()`, and its timing.
+    fn step(&mut self, cx: &ViewContext<'_>) {
+        let Some(arm) = &mut self.arm else { return };
+        let _ = arm.set_pose(self.phase);
+        arm.tree.update();
+        // One update of six nodes is below the clock's resolution: time many, aiming at about
+        // half a millisecond per frame.
+        let spent = arm.time_updates(self.phase, self.reps, cx.now_ms);
+        if spent > 0.0 {
+            self.timings.push(spent / f64::from(self.reps));
+            if self.timings.len() > TIMING_FRAMES {
+                self.timings.remove(0);
+            }
+        }
+        let ideal = f64::from(self.reps) * 0.5 / spent.max(0.01);
+        self.reps = (ideal as u32).clamp(10, 200_000);
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
+        ui.heading("Large worlds");
+        ui.label("A robot arm of six nodes in a nodrift TransformTree, placed far from the origin and animated. The camera is 18 m from it.");
+        ui.add_space(6.0);
+        let mut d = self.distance;
+        let r = ui.add(
+            egui::Slider::new(&mut d, MIN_DISTANCE..=MAX_DISTANCE)
+                .logarithmic(true)
+                .suffix(" m")
+                .text("distance from origin"),
+        );
+        cx.widgets.mark("worlds:distance", r.rect);
+        if r.changed() {
+            self.set_distance(d);
+        }
+        ui.horizontal(|ui| {
+            for e in [0, 3, 5, 7, 8] {
+                let r = ui.button(format!("10^{e} m"));
+                cx.widgets.mark(&format!("worlds:d{e}"), r.rect);
+                if r.clicked() {
+                    self.set_distance(10f64.powi(e));
+                }
+            }
+        });
+        let r = ui.button(if self.paused { "Play" } else { "Pause" });
+        cx.widgets.mark("worlds:pause", r.rect);
+        if r.clicked() {
+            self.paused = !self.paused;
+        }
+        ui.separator();
+        ui.label(egui::RichText::new("What am I looking at").strong());
+        ui.label("f32 has 24 bits of mantissa: at 10^7 m neighbouring f32 numbers are 1 m apart, so every position in a plain f32 world matrix snaps to a 1 m grid. Left: the tree's f32 world matrices, the camera subtracted afterwards in f32 (as an engine does): the arm jumps in 1 m steps, and the translucent ghost is where it really is. Right: world_matrix(id, anchor = camera): the anchor is subtracted in f64 before rounding to f32, so the small numbers sent to the GPU are exact to micrometres.");
+        ui.separator();
+        let sampled = self.sampled();
+        ui.label(egui::RichText::new("Position error (largest over the nodes)").strong());
+        egui::Grid::new("worlds_errors").show(ui, |ui| {
+            crate::views::common::header_row(ui, &["", "this frame", "8 poses"]);
+            ui.label("plain f32");
+            ui.monospace(format!("{:.2e} m", self.now.plain));
+            ui.monospace(format!("{:.2e} m", sampled.plain));
+            ui.end_row();
+            ui.label("anchored");
+            ui.monospace(format!("{:.2e} m", self.now.anchored));
+            ui.monospace(format!("{:.2e} m", sampled.anchored));
+            ui.end_row();
+        });
+        ui.add_space(4.0);
+        let us = median(&self.timings) * 1000.0;
+        let r = ui.monospace(format!("update(): {us:.3} us per frame"));
+        cx.widgets.mark("worlds:update-time", r.rect);
+        ui.label(
+            egui::RichText::new(format!(
+                "set five rotations + update() of the six nodes; median of the last {TIMING_FRAMES} frames, each timing {} calls",
+                self.reps
+            ))
+            .small()
+            .weak(),
+        );
+        ui.label(
+            egui::RichText::new("Drag a view to orbit, scroll to zoom. Space pauses.")
+                .small()
+                .weak(),
+        );
+    }
+
+    /// The two viewports: plain f32 on the left, anchored on the right.
+    fn viewports(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
+        let Some(arm) = &mut self.arm else { return };
+        let w = (ui.available_width() - 12.0) / 2.0;
+        let h = (ui.available_height() * 0.55).clamp(220.0, 460.0);
+        let orbit_cam = self.orbit.camera();
+        let camera = arm.center() + orbit_cam.eye.as_dvec3();
+        // Both cameras sit at the anchor, the origin of the matrices they get.
+        let cam = Camera {
+            eye: Vec3::ZERO,
+            target: orbit_cam.target - orbit_cam.eye,
+            up: orbit_cam.up,
+            fov_y: orbit_cam.fov_y,
+        };
+        self.now = arm.errors(camera);
+        let mats: Vec<(Mat4, Mat4)> = (0..NODES).map(|k| arm.matrices(k, camera)).collect();
+        ui.horizontal(|ui| {
+            for (slot, key, title) in [
+                (50, "worlds:view-f32", "plain f32 world matrices"),
+                (
+                    51,
+                    "worlds:view-anchored",
+                    "nodrift: anchored at the camera (f64)",
+                ),
+            ] {
+                let (rect, response) = viewport(ui, egui::vec2(w, h));
+                cx.widgets.mark(key, rect);
+                self.orbit.interact(ui, &response);
+                let plain = slot == 50;
+                if let Some(paint) = cx.painter {
+                    let mut scene = Scene::new(slot, cam);
+                    for (k, (p, a)) in mats.iter().enumerate() {
+                        let m = if plain { *p } else { *a };
+                        draw_node(&mut scene, k, m, None);
+                        if plain {
+                            draw_node(&mut scene, k, *a, Some([0.55, 0.75, 1.0, 0.25]));
+                        }
+                    }
+                    paint(ui, rect, scene);
+                }
+                let color = if plain {
+                    egui::Color32::from_rgb(240, 90, 80)
+                } else {
+                    egui::Color32::from_rgb(110, 150, 255)
+                };
+                caption(ui, rect, title, color);
+                let e = if plain {
+                    self.now.plain
+                } else {
+                    self.now.anchored
+                };
+                ui.painter().text(
+                    rect.left_bottom() + egui::vec2(8.0, -6.0),
+                    egui::Align2::LEFT_BOTTOM,
+                    format!(
+                        "{:.0} m from the origin\nposition error {:.2e} m",
+                        self.distance, e
+                    ),
+                    egui::FontId::monospace(12.0),
+                    egui::Color32::from_gray(210),
+                );
+            }
+        });
+    }
+
+    fn plot(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
+        use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, PlotPoints, Points, VLine};
+        if self.curve.is_empty() {
+            self.curve = error_curve(default_eye());
+        }
+        ui.add_space(6.0);
+        ui.label(egui::RichText::new("Position error vs distance from the origin (log-log, largest over nodes and 8 poses)").strong());
+        let log = |e: f64| if e > 0.0 { e.log10().max(FLOOR) } else { FLOOR };
+        let x_now = self.distance.log10();
+        let now = self.now;
+        let curve = &self.curve;
+        let plain_color = egui::Color32::from_rgb(240, 90, 80);
+        let anchored_color = egui::Color32::from_rgb(110, 150, 255);
+        let response = Plot::new("worlds_plot")
+            .height((ui.available_height() - 8.0).clamp(180.0, 320.0))
+            .legend(Legend::default().position(Corner::LeftTop))
+            .x_axis_label("distance from the origin (m)")
+            .y_axis_label("position error (m)")
+            .x_axis_formatter(|m, _| pow10_label(m.value))
+            .y_axis_formatter(|m, _| {
+                if (m.value - FLOOR).abs() < 1e-9 {
+                    "0".to_owned()
+                } else {
+                    pow10_label(m.value)
+                }
+            })
+            .include_x(0.0)
+            .include_x(8.0)
+            .include_y(FLOOR)
+            .include_y(1.0)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                let plain: PlotPoints<'_> = curve.iter().map(|(x, e)| [*x, log(e.plain)]).collect();
+                let anchored: PlotPoints<'_> =
+                    curve.iter().map(|(x, e)| [*x, log(e.anchored)]).collect();
+                plot.line(Line::new("plain f32", plain).color(plain_color).width(2.0));
+                plot.line(
+                    Line::new("anchored (nodrift)", anchored)
+                        .color(anchored_color)
+                        .width(2.0),
+                );
+                plot.vline(
+                    VLine::new("current distance", x_now).color(egui::Color32::from_gray(200)),
+                );
+                plot.points(
+                    Points::new(
+                        "this frame",
+                        vec![[x_now, log(now.plain)], [x_now, log(now.anchored)]],
+                    )
+                    .shape(MarkerShape::Diamond)
+                    .radius(5.0)
+                    .filled(true)
+                    .color(egui::Color32::WHITE),
+                );
+            });
+        cx.widgets.mark("worlds:plot", response.response.rect);
+    }
+}
+
+/// Draws node `k`'s meshes with its matrix `m` (relative to the camera); `ghost`: translucent,
+/// in that colour.
+fn draw_node(scene: &mut Scene, k: usize, m: Mat4, ghost: Option<[f32; 4]>) {
+    let s = |x: f32, y: f32, z: f32| Mat4::from_scale(Vec3::new(x, y, z));
+    let parts: &[(StaticMesh, Mat4, [f32; 4])] = match k {
+        0 => &[(
+            StaticMesh::Cube,
+            Mat4::from_cols(
+                Vec4::X * 8.0,
+                Vec4::Y * 8.0,
+                Vec4::Z * 0.3,
+                Vec4::new(0.0, 0.0, -0.15, 1.0),
+            ),
+            [0.3, 0.32, 0.36, 1.0],
+        )],
+        1 => &[(StaticMesh::Rod, s(1.1, 1.1, 1.2), [0.75, 0.5, 0.15, 1.0])],
+        2 => &[
+            (
+                StaticMesh::Sphere,
+                s(0.55, 0.55, 0.55),
+                [0.85, 0.85, 0.9, 1.0],
+            ),
+            (StaticMesh::Rod, s(0.32, 0.32, 4.0), [0.95, 0.65, 0.2, 1.0]),
+        ],
+        3 => &[
+            (
+                StaticMesh::Sphere,
+                s(0.45, 0.45, 0.45),
+                [0.85, 0.85, 0.9, 1.0],
+            ),
+            (StaticMesh::Rod, s(0.26, 0.26, 3.5), [0.95, 0.65, 0.2, 1.0]),
+        ],
+        4 => &[
+            (
+                StaticMesh::Sphere,
+                s(0.35, 0.35, 0.35),
+                [0.85, 0.85, 0.9, 1.0],
+            ),
+            (StaticMesh::Rod, s(0.2, 0.2, 1.4), [0.95, 0.65, 0.2, 1.0]),
+        ],
+        _ => &[(
+            StaticMesh::Cube,
+            Mat4::from_cols(
+                Vec4::X * 1.6,
+                Vec4::Y * 0.35,
+                Vec4::Z * 0.3,
+                Vec4::new(0.0, 0.0, 0.15, 1.0),
+            ),
+            [0.4, 0.8, 0.9, 1.0],
+        )],
+    };
+    for (mesh, local, color) in parts {
+        match ghost {
+            Some(g) => scene.mesh(*mesh, m * *local, g, Shading::Glass),
+            None => scene.mesh(*mesh, m * *local, *color, Shading::Lit),
+        }
+    }
+}
+
+/// An axis label at powers of ten ("1", "10", "1e3", "1e-6"), nothing between them.
+fn pow10_label(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-6 {
+        match v.round() as i32 {
+            0 => "1".to_owned(),
+            1 => "10".to_owned(),
+            e => format!("1e{e}"),
+        }
+    } else {
+        String::new()
+    }
+}
+
+impl View for WorldsView {
+    fn key(&self) -> &'static str {
+        "worlds"
+    }
+
+    fn title(&self) -> &'static str {
+        "Large worlds"
+    }
+
+    fn hook_state(&self) -> Vec<(&'static str, f64)> {
+        let sampled = if self.sampled.0 == self.distance {
+            self.sampled.1
+        } else {
+            sampled_errors(self.distance, default_eye())
+        };
+        vec![
+            ("distance", self.distance),
+            ("paused", f64::from(u8::from(self.paused))),
+            ("phase", f64::from(self.phase)),
+            ("f32Error", sampled.plain),
+            ("anchoredError", sampled.anchored),
+            ("f32ErrorNow", self.now.plain),
+            ("anchoredErrorNow", self.now.anchored),
+            ("updateMs", median(&self.timings)),
+        ]
+    }
+
+    fn params(&self) -> Params {
+        let mut p = Params::default();
+        p.push("distance", format_distance(self.distance));
+        if self.paused {
+            p.push("paused", 1);
+        }
+        p
+    }
+
+    fn apply(&mut self, p: &Params) {
+        if let Some(d) = p.get::<f64>("distance").filter(|d| d.is_finite()) {
+            self.set_distance(d);
+        }
+        self.paused = matches!(p.raw("paused"), Some("1" | "true"));
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
+        if !ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(egui::Key::Space)) {
+            self.paused = !self.paused;
+        }
+        if !self.paused {
+            self.phase += cx.dt;
+        }
+        self.step(cx);
+        egui::Panel::left("worlds_controls")
+            .default_size(320.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
+            });
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                self.viewports(ui, cx);
+                self.plot(ui, cx);
+            });
+        });
+        !self.paused
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn at_ten_million_metres_f32_snaps_and_the_anchor_does_not() {
+        let e = sampled_errors(1.0e7, default_eye());
+        assert!(e.plain >= 0.1, "{e:?}");
+        assert!(e.plain < 4.0, "{e:?}");
+        assert!(e.anchored <= 1e-4, "{e:?}");
+        // Near the origin both are exact to the f32 rounding of small numbers.
+        let near = sampled_errors(1.0, default_eye());
+        assert!(near.plain < 1e-4 && near.anchored < 1e-4, "{near:?}");
+    }
+
+    #[test]
+    fn the_curve_spans_the_range_and_the_f32_error_grows_with_distance() {
+        let c = error_curve(default_eye());
+        assert_eq!(c.len(), 8 * PER_DECADE + 1);
+        assert_eq!(c[0].0, 0.0);
+        assert_eq!(c[c.len() - 1].0, 8.0);
+        // 10^8 m: f32 numbers are 8 m apart.
+        assert!(c[c.len() - 1].1.plain > 1.0, "{c:?}");
+        assert!(c.iter().all(|(_, e)| e.anchored <= 1e-4), "{c:?}");
+        // Each decade's f32 error is far above the one 4 decades before.
+        for i in 4 * PER_DECADE..c.len() {
+            assert!(c[i].1.plain > 10.0 * c[i - 4 * PER_DECADE].1.plain, "{c:?}");
+        }
+    }
+
+    #[test]
+    fn the_arm_is_where_its_nodes_say() {
+        let mut arm = Arm::new(1.0e7, 0.0).unwrap_or_else(|e| panic!("{e}"));
+        let c = arm.center();
+        assert!((c.length() - 1.0e7).abs() < 1e-6);
+        // The anchored matrix at the pad's own position is the identity's translation.
+        let (_, a) = arm.matrices(0, c);
+        assert_eq!(a.w_axis, Vec4::W);
+        arm.set_distance(5.0).unwrap_or_else(|e| panic!("{e}"));
+        assert!((arm.center().length() - 5.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn update_time_is_measured_per_call() {
+        fn clock() -> f64 {
+            use std::sync::atomic::{AtomicU64, Ordering};
+            static T: AtomicU64 = AtomicU64::new(0);
+            // 1 ms per reading.
+            T.fetch_add(1, Ordering::Relaxed) as f64
+        }
+        let mut arm = Arm::new(1.0e7, 0.0).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(arm.time_updates(0.5, 10, clock), 1.0);
+        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[]), 0.0);
+    }
+
+    #[test]
+    fn hash_round_trip_and_limits() {
+        assert_eq!(format_distance(1.0e7), "1e7");
+        assert_eq!(format_distance(2500.0), "2.5e3");
+        let mut v = WorldsView::default();
+        assert_eq!(v.params().raw("distance"), Some("1e7"));
+        assert_eq!(v.params().raw("paused"), None);
+        let mut p = Params::default();
+        p.push("distance", "1e3");
+        p.push("paused", "1");
+        v.apply(&p);
+        assert_eq!(v.distance, 1000.0);
+        assert!(v.paused);
+        assert_eq!(v.params().raw("distance"), Some("1e3"));
+        assert_eq!(v.params().raw("paused"), Some("1"));
+        // The slider's limits.
+        let mut p = Params::default();
+        p.push("distance", "1e12");
+        v.apply(&p);
+        assert_eq!(v.distance, MAX_DISTANCE);
+        assert!(!v.paused);
+        let mut p = Params::default();
+        p.push("distance", "0.001");
+        v.apply(&p);
+        assert_eq!(v.distance, MIN_DISTANCE);
+        let mut p = Params::default();
+        p.push("distance", "nan");
+        v.apply(&p);
+        assert_eq!(v.distance, MIN_DISTANCE);
+    }
+}
