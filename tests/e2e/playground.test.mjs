@@ -2,13 +2,14 @@
 // Each test gets a fresh page; any console error or uncaught page error fails it.
 import { assert, clickWidget, frames, hook, open, pixelStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
 
-const TABS = ["drift", "gimbal", "interpolation", "conversions"];
+const TABS = ["drift", "gimbal", "interpolation", "conversions", "worlds"];
 /** The main 3D viewport of each tab (a rectangle the app publishes). */
 const VIEW = {
   drift: "drift:view-naive",
   gimbal: "gimbal:view",
   interpolation: "interp:view-1",
   conversions: "conv:view",
+  worlds: "worlds:view-anchored",
 };
 
 export const tests = [];

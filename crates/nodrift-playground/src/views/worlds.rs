@@ -28,6 +28,10 @@ const CAMERA_DISTANCE: f32 = 18.0;
 const PHASES: usize = 8;
 /// Plot samples per decade of distance.
 const PER_DECADE: usize = 4;
+/// The decades from [`MIN_DISTANCE`] to [`MAX_DISTANCE`].
+const DECADES: usize = 8;
+/// The ratio of neighbouring plot samples: 10^(1/4).
+const STEP: f64 = 1.778_279_410_038_922_8;
 /// log10 of the plot's floor: an error of exactly 0 is drawn there.
 const FLOOR: f64 = -9.0;
 /// Frames the update-time median is taken over.
@@ -182,11 +186,12 @@ pub(crate) fn sampled_errors(distance: f64, eye: DVec3) -> Errors {
 
 /// The plot's curve: `(log10 distance, errors)` from 10^0 to 10^8 m.
 pub(crate) fn error_curve(eye: DVec3) -> Vec<(f64, Errors)> {
-    let decades = (MAX_DISTANCE / MIN_DISTANCE).log10().round() as usize;
-    (0..=decades * PER_DECADE)
+    let mut d = MIN_DISTANCE;
+    (0..=DECADES * PER_DECADE)
         .map(|i| {
-            let x = i as f64 / PER_DECADE as f64;
-            (x, sampled_errors(MIN_DISTANCE * 10f64.powf(x), eye))
+            let e = (i as f64 / PER_DECADE as f64, sampled_errors(d, eye));
+            d *= STEP;
+            e
         })
         .collect()
 }
@@ -196,11 +201,19 @@ fn default_eye() -> DVec3 {
     Orbit::new(TARGET, CAMERA_DISTANCE).camera().eye.as_dvec3()
 }
 
-/// The median of some values (0 for none).
+/// The median of some values (0 for none; the upper one of an even count). By counting, not
+/// sorting: a few dozen values, and no sort code in the wasm for them.
 pub(crate) fn median(values: &[f64]) -> f64 {
-    let mut v = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied().unwrap_or(0.0)
+    let half = values.len() / 2;
+    values
+        .iter()
+        .copied()
+        .find(|&v| {
+            let below = values.iter().filter(|&&w| w < v).count();
+            let at_most = values.iter().filter(|&&w| w <= v).count();
+            below <= half && half < at_most
+        })
+        .unwrap_or(0.0)
 }
 
 /// A distance for the URL: four significant digits (`1e7`, `2.5e3`).
@@ -309,11 +322,11 @@ impl WorldsView {
             self.set_distance(d);
         }
         ui.horizontal(|ui| {
-            for e in [0, 3, 5, 7, 8] {
+            for (e, d) in [(0, 1.0), (3, 1.0e3), (5, 1.0e5), (7, 1.0e7), (8, 1.0e8)] {
                 let r = ui.button(format!("10^{e} m"));
                 cx.widgets.mark(&format!("worlds:d{e}"), r.rect);
                 if r.clicked() {
-                    self.set_distance(10f64.powi(e));
+                    self.set_distance(d);
                 }
             }
         });
@@ -373,7 +386,11 @@ impl WorldsView {
             fov_y: orbit_cam.fov_y,
         };
         self.now = arm.errors(camera);
-        let mats: Vec<(Mat4, Mat4)> = (0..NODES).map(|k| arm.matrices(k, camera)).collect();
+        let mut plain = [Mat4::IDENTITY; NODES];
+        let mut anchored = [Mat4::IDENTITY; NODES];
+        for k in 0..NODES {
+            (plain[k], anchored[k]) = arm.matrices(k, camera);
+        }
         ui.horizontal(|ui| {
             for (slot, key, title) in [
                 (50, "worlds:view-f32", "plain f32 world matrices"),
@@ -386,25 +403,24 @@ impl WorldsView {
                 let (rect, response) = viewport(ui, egui::vec2(w, h));
                 cx.widgets.mark(key, rect);
                 self.orbit.interact(ui, &response);
-                let plain = slot == 50;
+                let is_plain = slot == 50;
                 if let Some(paint) = cx.painter {
                     let mut scene = Scene::new(slot, cam);
-                    for (k, (p, a)) in mats.iter().enumerate() {
-                        let m = if plain { *p } else { *a };
-                        draw_node(&mut scene, k, m, None);
-                        if plain {
-                            draw_node(&mut scene, k, *a, Some([0.55, 0.75, 1.0, 0.25]));
-                        }
+                    if is_plain {
+                        draw_arm(&mut scene, &plain, None);
+                        draw_arm(&mut scene, &anchored, Some([0.55, 0.75, 1.0, 0.25]));
+                    } else {
+                        draw_arm(&mut scene, &anchored, None);
                     }
                     paint(ui, rect, scene);
                 }
-                let color = if plain {
+                let color = if is_plain {
                     egui::Color32::from_rgb(240, 90, 80)
                 } else {
                     egui::Color32::from_rgb(110, 150, 255)
                 };
                 caption(ui, rect, title, color);
-                let e = if plain {
+                let e = if is_plain {
                     self.now.plain
                 } else {
                     self.now.anchored
@@ -424,7 +440,7 @@ impl WorldsView {
     }
 
     fn plot(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
-        use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, PlotPoints, Points, VLine};
+        use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
         if self.curve.is_empty() {
             self.curve = error_curve(default_eye());
         }
@@ -464,8 +480,9 @@ impl WorldsView {
                         .color(anchored_color)
                         .width(2.0),
                 );
-                plot.vline(
-                    VLine::new("current distance", x_now).color(egui::Color32::from_gray(200)),
+                plot.line(
+                    Line::new("current distance", vec![[x_now, FLOOR], [x_now, 1.0]])
+                        .color(egui::Color32::from_gray(200)),
                 );
                 plot.points(
                     Points::new(
@@ -482,61 +499,90 @@ impl WorldsView {
     }
 }
 
-/// Draws node `k`'s meshes with its matrix `m` (relative to the camera); `ghost`: translucent,
+/// One of the arm's meshes: node, mesh, scale, height of the mesh's centre over the node, colour.
+type Part = (usize, StaticMesh, [f32; 3], f32, [f32; 4]);
+
+/// The arm's meshes.
+const PARTS: [Part; 9] = [
+    (
+        0,
+        StaticMesh::Cube,
+        [8.0, 8.0, 0.3],
+        -0.15,
+        [0.3, 0.32, 0.36, 1.0],
+    ),
+    (
+        1,
+        StaticMesh::Rod,
+        [1.1, 1.1, 1.2],
+        0.0,
+        [0.75, 0.5, 0.15, 1.0],
+    ),
+    (
+        2,
+        StaticMesh::Sphere,
+        [0.55; 3],
+        0.0,
+        [0.85, 0.85, 0.9, 1.0],
+    ),
+    (
+        2,
+        StaticMesh::Rod,
+        [0.32, 0.32, 4.0],
+        0.0,
+        [0.95, 0.65, 0.2, 1.0],
+    ),
+    (
+        3,
+        StaticMesh::Sphere,
+        [0.45; 3],
+        0.0,
+        [0.85, 0.85, 0.9, 1.0],
+    ),
+    (
+        3,
+        StaticMesh::Rod,
+        [0.26, 0.26, 3.5],
+        0.0,
+        [0.95, 0.65, 0.2, 1.0],
+    ),
+    (
+        4,
+        StaticMesh::Sphere,
+        [0.35; 3],
+        0.0,
+        [0.85, 0.85, 0.9, 1.0],
+    ),
+    (
+        4,
+        StaticMesh::Rod,
+        [0.2, 0.2, 1.4],
+        0.0,
+        [0.95, 0.65, 0.2, 1.0],
+    ),
+    (
+        5,
+        StaticMesh::Cube,
+        [1.6, 0.35, 0.3],
+        0.15,
+        [0.4, 0.8, 0.9, 1.0],
+    ),
+];
+
+/// Draws the arm with the nodes' matrices `m` (relative to the camera); `ghost`: translucent,
 /// in that colour.
-fn draw_node(scene: &mut Scene, k: usize, m: Mat4, ghost: Option<[f32; 4]>) {
-    let s = |x: f32, y: f32, z: f32| Mat4::from_scale(Vec3::new(x, y, z));
-    let parts: &[(StaticMesh, Mat4, [f32; 4])] = match k {
-        0 => &[(
-            StaticMesh::Cube,
-            Mat4::from_cols(
-                Vec4::X * 8.0,
-                Vec4::Y * 8.0,
-                Vec4::Z * 0.3,
-                Vec4::new(0.0, 0.0, -0.15, 1.0),
-            ),
-            [0.3, 0.32, 0.36, 1.0],
-        )],
-        1 => &[(StaticMesh::Rod, s(1.1, 1.1, 1.2), [0.75, 0.5, 0.15, 1.0])],
-        2 => &[
-            (
-                StaticMesh::Sphere,
-                s(0.55, 0.55, 0.55),
-                [0.85, 0.85, 0.9, 1.0],
-            ),
-            (StaticMesh::Rod, s(0.32, 0.32, 4.0), [0.95, 0.65, 0.2, 1.0]),
-        ],
-        3 => &[
-            (
-                StaticMesh::Sphere,
-                s(0.45, 0.45, 0.45),
-                [0.85, 0.85, 0.9, 1.0],
-            ),
-            (StaticMesh::Rod, s(0.26, 0.26, 3.5), [0.95, 0.65, 0.2, 1.0]),
-        ],
-        4 => &[
-            (
-                StaticMesh::Sphere,
-                s(0.35, 0.35, 0.35),
-                [0.85, 0.85, 0.9, 1.0],
-            ),
-            (StaticMesh::Rod, s(0.2, 0.2, 1.4), [0.95, 0.65, 0.2, 1.0]),
-        ],
-        _ => &[(
-            StaticMesh::Cube,
-            Mat4::from_cols(
-                Vec4::X * 1.6,
-                Vec4::Y * 0.35,
-                Vec4::Z * 0.3,
-                Vec4::new(0.0, 0.0, 0.15, 1.0),
-            ),
-            [0.4, 0.8, 0.9, 1.0],
-        )],
-    };
-    for (mesh, local, color) in parts {
+fn draw_arm(scene: &mut Scene, m: &[Mat4], ghost: Option<[f32; 4]>) {
+    for (k, mesh, [x, y, z], h, color) in PARTS {
+        let local = Mat4::from_cols(
+            Vec4::X * x,
+            Vec4::Y * y,
+            Vec4::Z * z,
+            Vec4::new(0.0, 0.0, h, 1.0),
+        );
+        let model = m.get(k).copied().unwrap_or(Mat4::IDENTITY) * local;
         match ghost {
-            Some(g) => scene.mesh(*mesh, m * *local, g, Shading::Glass),
-            None => scene.mesh(*mesh, m * *local, *color, Shading::Lit),
+            Some(g) => scene.mesh(mesh, model, g, Shading::Glass),
+            None => scene.mesh(mesh, model, color, Shading::Lit),
         }
     }
 }
@@ -564,11 +610,8 @@ impl View for WorldsView {
     }
 
     fn hook_state(&self) -> Vec<(&'static str, f64)> {
-        let sampled = if self.sampled.0 == self.distance {
-            self.sampled.1
-        } else {
-            sampled_errors(self.distance, default_eye())
-        };
+        // Brought up to date by every frame's controls, which run before the hook is published.
+        let sampled = self.sampled.1;
         vec![
             ("distance", self.distance),
             ("paused", f64::from(u8::from(self.paused))),
@@ -641,6 +684,8 @@ mod tests {
         assert_eq!(c.len(), 8 * PER_DECADE + 1);
         assert_eq!(c[0].0, 0.0);
         assert_eq!(c[c.len() - 1].0, 8.0);
+        // The samples step by 10^(1/4): 10^8 m at the end, to the rounding of 32 products.
+        assert!((STEP.powi(4) - 10.0).abs() < 1e-14);
         // 10^8 m: f32 numbers are 8 m apart.
         assert!(c[c.len() - 1].1.plain > 1.0, "{c:?}");
         assert!(c.iter().all(|(_, e)| e.anchored <= 1e-4), "{c:?}");
@@ -673,6 +718,9 @@ mod tests {
         let mut arm = Arm::new(1.0e7, 0.0).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(arm.time_updates(0.5, 10, clock), 1.0);
         assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[3.0, 1.0, 1.0, 2.0, 5.0]), 2.0);
+        assert_eq!(median(&[2.0, 2.0, 2.0, 7.0]), 2.0);
+        assert_eq!(median(&[4.0, 1.0]), 4.0);
         assert_eq!(median(&[]), 0.0);
     }
 
