@@ -1,4 +1,4 @@
-// Regenerates the README's screenshots of the four views into docs/screenshots/*.png,
+// Regenerates the README's screenshots of the five views into docs/screenshots/*.png,
 // from a release build in headless Chromium (software WebGL2 here).
 //
 //   node scripts/screenshots.mjs             build, then shoot
@@ -21,6 +21,8 @@ const shots = [
   { name: "gimbal", hash: "#gimbal?order=ZYX&angles=30,90,20" },
   { name: "interpolation", hash: "#interpolation?t=0.62" },
   { name: "conversions", hash: "#conversions?input=euler&order=ZYX&angles=30,45,60" },
+  // 10^7 m from the origin, animating: the plain f32 arm off its ghost by up to a metre.
+  { name: "worlds", hash: "#worlds?distance=1e7" },
 ];
 
 for (const s of shots) {

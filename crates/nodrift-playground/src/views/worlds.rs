@@ -278,6 +278,15 @@ impl WorldsView {
         if let Some(arm) = &mut self.arm {
             let _ = arm.set_distance(self.distance);
         }
+        self.measure();
+    }
+
+    /// This frame's errors, seen from the orbit camera.
+    fn measure(&mut self) {
+        if let Some(arm) = &mut self.arm {
+            let camera = arm.center() + self.orbit.camera().eye.as_dvec3();
+            self.now = arm.errors(camera);
+        }
     }
 
     /// The sampled errors at the current distance (recomputed when it changed).
@@ -293,6 +302,9 @@ impl WorldsView {
         let Some(arm) = &mut self.arm else { return };
         let _ = arm.set_pose(self.phase);
         arm.tree.update();
+        // This frame's errors, before the panel shows them and the viewports draw.
+        self.measure();
+        let Some(arm) = &mut self.arm else { return };
         // One update of six nodes is below the clock's resolution: time many, aiming at about
         // half a millisecond per frame.
         let spent = arm.time_updates(self.phase, self.reps, cx.now_ms);
@@ -385,7 +397,6 @@ impl WorldsView {
             up: orbit_cam.up,
             fov_y: orbit_cam.fov_y,
         };
-        self.now = arm.errors(camera);
         let mut plain = [Mat4::IDENTITY; NODES];
         let mut anchored = [Mat4::IDENTITY; NODES];
         for k in 0..NODES {
@@ -749,9 +760,14 @@ mod tests {
         p.push("distance", "0.001");
         v.apply(&p);
         assert_eq!(v.distance, MIN_DISTANCE);
+        // Moving the arm measures it again at once (the hook reads it in the same frame).
+        v.set_distance(1.0);
+        assert!(v.now.plain < 1e-4 && v.now.anchored < 1e-4, "{:?}", v.now);
+        v.set_distance(1.0e8);
+        assert!(v.now.plain > 0.1 && v.now.anchored < 1e-4, "{:?}", v.now);
         let mut p = Params::default();
         p.push("distance", "nan");
         v.apply(&p);
-        assert_eq!(v.distance, MIN_DISTANCE);
+        assert_eq!(v.distance, 1.0e8);
     }
 }
