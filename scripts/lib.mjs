@@ -14,24 +14,39 @@ if (!(process.env.PATH ?? "").split(delimiter).includes(cargoBin)) {
   process.env.PATH = `${cargoBin}${delimiter}${process.env.PATH ?? ""}`;
 }
 
+/**
+ * Every command run through `run`, `runCapture` and `runTee` in this process, with its wall
+ * time in seconds: `npm test` prints them at the end, so a slow step is visible.
+ */
+export const timings = [];
+function timed(shown, started) {
+  const seconds = (Date.now() - started) / 1000;
+  timings.push({ shown, seconds });
+  console.log(`(${seconds.toFixed(1)} s: ${shown.length > 90 ? `${shown.slice(0, 87)}...` : shown})`);
+}
+
 /** Runs a command with inherited output; exits the process when it fails. */
 export function run(cmd, args, options = {}) {
   const shown = [cmd, ...args].join(" ");
   console.log(`\n$ ${shown}`);
+  const started = Date.now();
   const result = spawnSync(cmd, args, { stdio: "inherit", cwd: root, ...options });
   if (result.error) fail(`could not start \`${shown}\`: ${result.error.message}`);
   if (result.status !== 0) fail(`\`${shown}\` failed with exit code ${result.status}`);
+  timed(shown, started);
 }
 
 /** Runs a command and returns its output (stdout + stderr), also echoing it. */
 export function runCapture(cmd, args, options = {}) {
   const shown = [cmd, ...args].join(" ");
   console.log(`\n$ ${shown}`);
+  const started = Date.now();
   const result = spawnSync(cmd, args, { cwd: root, encoding: "utf8", maxBuffer: 256 << 20, ...options });
   if (result.error) fail(`could not start \`${shown}\`: ${result.error.message}`);
   const out = `${result.stdout ?? ""}${result.stderr ?? ""}`;
   process.stdout.write(out);
   if (result.status !== 0) fail(`\`${shown}\` failed with exit code ${result.status}`);
+  timed(shown, started);
   return out;
 }
 
@@ -112,6 +127,7 @@ export async function runTee(cmd, args, options = {}) {
   const { spawn } = await import("node:child_process");
   const shown = [cmd, ...args].join(" ");
   console.log(`\n$ ${shown}`);
+  const started = Date.now();
   return new Promise((resolve) => {
     const child = spawn(cmd, args, { cwd: root, stdio: ["ignore", "pipe", "pipe"], ...options });
     let out = "";
@@ -124,6 +140,45 @@ export async function runTee(cmd, args, options = {}) {
     child.on("error", (e) => fail(`could not start \`${shown}\`: ${e.message}`));
     child.on("close", (code) => {
       if (code !== 0) fail(`\`${shown}\` failed with exit code ${code}`);
+      timed(shown, started);
+      resolve(out);
+    });
+  });
+}
+
+/**
+ * Starts a command in the background, its output kept instead of shown; resolves to that
+ * output when it succeeds. When it fails, its output is printed and the process exits at once
+ * (the foreground steps do not run on for nothing).
+ */
+export async function runInBackground(cmd, args, options = {}) {
+  const { spawn } = await import("node:child_process");
+  const shown = [cmd, ...args].join(" ");
+  console.log(`\n$ ${shown} (in the background; its output follows when it is needed)`);
+  const started = Date.now();
+  return new Promise((resolve) => {
+    // A process group of its own, so that an exit of this process (a foreground step failed)
+    // ends the whole background job, its cargo and rustc included.
+    const child = spawn(cmd, args, { cwd: root, stdio: ["ignore", "pipe", "pipe"], detached: true, ...options });
+    const stop = () => {
+      try {
+        process.kill(-child.pid, "SIGTERM");
+      } catch {
+        // already gone
+      }
+    };
+    process.on("exit", stop);
+    let out = "";
+    child.stdout.on("data", (chunk) => { out += chunk; });
+    child.stderr.on("data", (chunk) => { out += chunk; });
+    child.on("error", (e) => fail(`could not start \`${shown}\`: ${e.message}`));
+    child.on("close", (code) => {
+      process.off("exit", stop);
+      if (code !== 0) {
+        process.stdout.write(`\n== output of \`${shown}\`\n${out}`);
+        fail(`\`${shown}\` failed with exit code ${code}`);
+      }
+      timed(`${shown} (background)`, started);
       resolve(out);
     });
   });

@@ -1,14 +1,18 @@
 // `npm test`: every test the project has, in the order that fails fastest.
 // Set-up first (installs what is missing), then Rust checks, then the browser and package tests.
-import { browserTests, countPassed, run, runTee } from "./lib.mjs";
+// The playground's web build (the longest single step, and partly single-threaded: its LTO link
+// and wasm-opt) runs in the background meanwhile, so its serial stretches overlap the other
+// steps; its end-to-end tests run last, on that build.
+import { browserTests, countPassed, run, runInBackground, runTee, timings } from "./lib.mjs";
 
 const started = Date.now();
 const wasm = ["--target", "wasm32-unknown-unknown"];
 
 run("node", ["scripts/setup.mjs"]);
-
-// Formatting and lints, natively and for the wasm target (the crates compile differently there).
 run("cargo", ["fmt", "--all", "--check"]);
+const playgroundBuild = runInBackground("node", ["scripts/build-playground.mjs", "--check"]);
+
+// Lints, natively and for the wasm target (the crates compile differently there).
 run("cargo", ["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
 run("cargo", ["clippy", "--workspace", "--all-targets", ...wasm, "--", "-D", "warnings"]);
 // Every doc comment and intra-doc link of the workspace, for the wasm target every crate builds
@@ -22,11 +26,16 @@ passed += await browserTests("crates/nodrift", { rustflags: "-C target-feature=+
 // The playground's unit tests (routes, gimbal rings, font coverage), natively.
 passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features"]));
 
-// A suite whose script is missing fails here (node cannot load it) instead of being skipped.
-for (const part of ["scripts/test-package.mjs", "scripts/test-playground.mjs"]) {
-  passed += countPassed(await runTee("node", [part]));
-}
+// The npm package: build, JS tests, types, packing, Vite, Chromium. A suite whose script is
+// missing fails here (node cannot load it) instead of being skipped.
+passed += countPassed(await runTee("node", ["scripts/test-package.mjs"]));
 
+// The playground: its build's output (sizes against the budget), then the server and e2e tests.
+process.stdout.write(`\n== the playground's web build (ran in the background)\n${await playgroundBuild}`);
+passed += countPassed(await runTee("node", ["scripts/test-playground.mjs", "--no-build"]));
+
+console.log("\nnpm test: wall time per step");
+for (const { shown, seconds } of timings) console.log(`  ${seconds.toFixed(1).padStart(7)} s  ${shown.length > 100 ? `${shown.slice(0, 97)}...` : shown}`);
 console.log(`\nnpm test: every step passed in ${((Date.now() - started) / 60000).toFixed(1)} min`);
 // The one closing line for the whole run (every failure above exits before this).
 console.log(`nodrift: ${passed} passed, 0 failed`);

@@ -54,6 +54,7 @@
 
 use glam::{DAffine3, DVec3, Mat4, Quat, Vec3, Vec4};
 
+use crate::batch::F64x2;
 use crate::error::{Error, Result};
 use crate::trs::{self, Trs};
 
@@ -1065,16 +1066,32 @@ fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> World {
     // The local 3x3, column by column: R * S.
     let r = crate::batch::rotation_columns([x, y, z, w], f, 1.0);
     let l: [[f64; 3]; 3] = core::array::from_fn(|j| r[j].map(|v| v * f64::from(s[j])));
-    let mut out = [0.0; 12];
-    for (j, c) in l.iter().enumerate() {
-        for i in 0..3 {
-            out[3 * j + i] = p[i] * c[0] + p[3 + i] * c[1] + p[6 + i] * c[2];
-        }
-    }
-    for i in 0..3 {
-        out[9 + i] = p[i] * t[0] + p[3 + i] * t[1] + p[6 + i] * t[2] + p[9 + i];
-    }
-    out
+    // `P * L` and `P * t`: rows x and y side by side in two lanes, row z alone; each entry
+    // the same sum in the same order as one row at a time.
+    let xy = |k: usize| F64x2::new(p[k], p[k + 1]);
+    let (p0, p1, p2) = (xy(0), xy(3), xy(6));
+    let row_xy =
+        |c: [f64; 3]| p0 * F64x2::splat(c[0]) + p1 * F64x2::splat(c[1]) + p2 * F64x2::splat(c[2]);
+    let row_z = |c: [f64; 3]| p[2] * c[0] + p[5] * c[1] + p[8] * c[2];
+    let t = [t[0], t[1], t[2]];
+    let [x0, y0] = row_xy(l[0]).to_array();
+    let [x1, y1] = row_xy(l[1]).to_array();
+    let [x2, y2] = row_xy(l[2]).to_array();
+    let [x3, y3] = (row_xy(t) + xy(9)).to_array();
+    [
+        x0,
+        y0,
+        row_z(l[0]),
+        x1,
+        y1,
+        row_z(l[1]),
+        x2,
+        y2,
+        row_z(l[2]),
+        x3,
+        y3,
+        row_z(t) + p[11],
+    ]
 }
 
 /// Writes `w` as an `f32` column-major matrix relative to `anchor`; returns four lanes that

@@ -43,9 +43,11 @@
 
 mod euler;
 mod lanes;
+mod lanes64;
 mod slerp;
 mod soa;
 
+pub(crate) use lanes64::F64x2;
 pub(crate) use slerp::slerp_one;
 pub(crate) use soa::{hamilton, rotation_columns};
 

@@ -1,0 +1,96 @@
+//! Two `f64` lanes: one `v128` with wasm's SIMD128, else an array. For the tree's `f64`
+//! world transforms, whose x and y rows go through the same arithmetic side by side.
+//!
+//! As with [`F32x4`](super::lanes::F32x4), only operations that round exactly once are
+//! offered, so both backends give the same bits as the scalar formula in the same order.
+
+use core::ops::{Add, Mul};
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+use core::arch::wasm32 as w;
+
+/// Two `f64` lanes.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct F64x2(Repr);
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+type Repr = w::v128;
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+type Repr = [f64; 2];
+
+impl F64x2 {
+    /// `[a, b]`.
+    #[inline(always)]
+    #[must_use]
+    pub(crate) fn new(a: f64, b: f64) -> Self {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            Self(w::f64x2(a, b))
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            Self([a, b])
+        }
+    }
+
+    /// `v` in both lanes.
+    #[inline(always)]
+    #[must_use]
+    pub(crate) fn splat(v: f64) -> Self {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            Self(w::f64x2_splat(v))
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            Self([v; 2])
+        }
+    }
+
+    /// The two lanes.
+    #[inline(always)]
+    #[must_use]
+    pub(crate) fn to_array(self) -> [f64; 2] {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            [
+                w::f64x2_extract_lane::<0>(self.0),
+                w::f64x2_extract_lane::<1>(self.0),
+            ]
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            self.0
+        }
+    }
+}
+
+impl Add for F64x2 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            Self(w::f64x2_add(self.0, o.0))
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            Self([self.0[0] + o.0[0], self.0[1] + o.0[1]])
+        }
+    }
+}
+
+impl Mul for F64x2 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            Self(w::f64x2_mul(self.0, o.0))
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            Self([self.0[0] * o.0[0], self.0[1] * o.0[1]])
+        }
+    }
+}
