@@ -174,8 +174,11 @@ proptest! {
         let z = quat::rotate_vec3(q, Vec3::Z).unwrap();
         let y = quat::rotate_vec3(q, Vec3::Y).unwrap();
         prop_assert!((z - forward.normalize()).length() <= 2e-6);
-        // +Y lands in the plane of forward and up, on up's side.
-        prop_assert!(y.dot(forward.cross(up).normalize()).abs() <= 2e-6);
+        // +Y lands in the plane of forward and up, on up's side. The plane's normal in f64: in
+        // f32, `forward x up` of nearly parallel directions is off by eps / sin(angle), a few
+        // 1e-6 at the 1e-2 allowed here, which would be the test's error, not look_rotation's.
+        let normal = forward.as_dvec3().cross(up.as_dvec3()).normalize();
+        prop_assert!(y.as_dvec3().dot(normal).abs() <= 2e-6);
         prop_assert!(y.dot(up) > 0.0);
     }
 
