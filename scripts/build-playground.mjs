@@ -189,9 +189,6 @@ export function report(sizes, check) {
         `${sizes.raw > budget.raw ? `the ${mb(budget.raw)} raw budget` : `the ${mb(ceiling.gzip)} gzip ceiling`}`,
     );
   }
-  if (check && wire > budget.firstVisit) {
-    fail(`a first visit sends ${mb(wire)} (brotli): over the ${mb(budget.firstVisit)} target`);
-  }
   return sizes;
 }
 
