@@ -52,7 +52,7 @@ test("worlds: a distance button moves the arm and changes the f32 picture", asyn
   await frames(page, 3);
   const d = await pixelStats(page, await shot(page), rect, before);
   assert(d.differing > 0.002, `f32 view did not change: ${JSON.stringify(d)}`);
-  await page.waitForFunction(() => location.hash.includes("distance=1e0"), null, { timeout: 5000 });
+  await page.waitForFunction(() => /distance=1(&|$)/.test(location.hash), null, { timeout: 5000 });
 });
 
 test("worlds: key 5 and the fifth tab switch to it", async ({ page, url }) => {

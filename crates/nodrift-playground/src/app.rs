@@ -53,6 +53,8 @@ pub struct PlaygroundApp {
     last_hash: String,
     hash_written_at: f64,
     widgets: Widgets,
+    /// The last text an export button copied, for the test hook.
+    copied: Option<String>,
 }
 
 impl PlaygroundApp {
@@ -93,6 +95,7 @@ impl PlaygroundApp {
             last_hash: String::new(),
             hash_written_at: 0.0,
             widgets: Widgets::default(),
+            copied: None,
         };
         app.apply_hash(initial_hash);
         app.last_hash = initial_hash.to_owned();
@@ -160,6 +163,7 @@ impl PlaygroundApp {
                 }
             }
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                self.copy_link_button(ui);
                 let fps = if self.stats.interval_ms > 0.0 { 1000.0 / self.stats.interval_ms } else { 0.0 };
                 let text = format!(
                     "{} · frame {:.1} ms CPU · {:.1} ms interval ({fps:.0} fps)",
@@ -169,6 +173,17 @@ impl PlaygroundApp {
                     .on_hover_text("CPU: time eframe spent on the last frames (UI, tessellation, GPU submit). Interval: time between frames, smoothed; the worst of the last 120 is in the test hook.");
             });
         });
+    }
+
+    /// "copy link": the page's address with the canonical hash of what is shown now.
+    fn copy_link_button(&mut self, ui: &mut egui::Ui) {
+        let r = ui.small_button("copy link");
+        self.widgets.mark("copy-link", r.rect);
+        if r.clicked() {
+            let link = crate::platform::page_url() + &self.current_route().format();
+            ui.ctx().copy_text(link.clone());
+            self.copied = Some(link);
+        }
     }
 
     /// Keys 1, 2, 3, ... pick the view at that place in the tab bar.
@@ -207,6 +222,7 @@ impl PlaygroundApp {
             backend: &self.backend,
             has_3d: self.has_3d,
             widgets: &self.widgets.0,
+            copied: self.copied.as_deref(),
             state: &state,
         });
     }
@@ -243,6 +259,8 @@ impl eframe::App for PlaygroundApp {
                 widgets: &mut self.widgets,
                 dt,
                 now_ms: crate::platform::now_ms,
+                copied: &mut self.copied,
+                download: crate::platform::DOWNLOAD,
             };
             if self.views[self.current].ui(ui, &mut cx) {
                 ctx.request_repaint();

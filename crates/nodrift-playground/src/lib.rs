@@ -19,6 +19,8 @@
 //! - `scene/`: what the 3D viewports draw (`mod.rs`), the meshes (`mesh.rs`), and the wgpu
 //!   renderer (`gpu.rs` and `scene.wgsl`);
 //! - `view3d.rs`: the orbit camera and viewport plumbing; `route.rs`: the URL hash;
+//!   `input.rs`: the one set of input checks (limits, parsing, lossless number text) that the
+//!   URL, the widgets and the paste box share;
 //!   `fonts.rs`: the one font;
 //! - with the `app` feature (the default): `app.rs` (the shell: tabs, hash sync, test hook),
 //!   `platform.rs` (URL, clock and test hook on the web and natively), `web.rs` (the browser
@@ -33,6 +35,7 @@
 #![cfg_attr(not(feature = "app"), allow(dead_code))]
 
 mod fonts;
+mod input;
 mod route;
 mod scene;
 mod view3d;

@@ -23,6 +23,8 @@ pub(crate) struct Hook<'a> {
     pub(crate) has_3d: bool,
     /// Named widget rectangles (points = CSS pixels relative to the canvas).
     pub(crate) widgets: &'a [(String, egui::Rect)],
+    /// The last text an export button copied.
+    pub(crate) copied: Option<&'a str>,
     /// A few numbers describing the current view's state.
     pub(crate) state: &'a [(&'static str, f64)],
 }
@@ -30,7 +32,35 @@ pub(crate) struct Hook<'a> {
 #[cfg(target_arch = "wasm32")]
 mod imp {
     use super::Hook;
-    use wasm_bindgen::JsValue;
+    use wasm_bindgen::{JsCast as _, JsValue};
+
+    /// The page's address without its hash, for "copy link".
+    pub(crate) fn page_url() -> String {
+        web_sys::window()
+            .and_then(|w| w.location().href().ok())
+            .map(|h| h.split('#').next().unwrap_or_default().to_owned())
+            .unwrap_or_default()
+    }
+
+    /// Downloads `text` as the file `name`, through a `data:` link clicked once (no Blob or
+    /// URL objects to create and revoke, and no web-sys features beyond the page's own).
+    fn download(name: &str, text: &str) {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let Ok(a) = document.create_element("a") else {
+            return;
+        };
+        let data = String::from(js_sys::encode_uri_component(text));
+        let _ = a.set_attribute("href", &format!("data:text/csv;charset=utf-8,{data}"));
+        let _ = a.set_attribute("download", name);
+        if let Ok(a) = a.dyn_into::<web_sys::HtmlElement>() {
+            a.click();
+        }
+    }
+
+    /// How the views download files here.
+    pub(crate) const DOWNLOAD: Option<fn(&str, &str)> = Some(download);
 
     /// The URL hash (`#...`), or `None` where there is no URL.
     pub(crate) fn read_hash() -> Option<String> {
@@ -80,6 +110,9 @@ mod imp {
             set(&widgets, name, arr);
         }
         set(&obj, "widgets", widgets);
+        if let Some(copied) = hook.copied {
+            set(&obj, "lastCopy", copied);
+        }
         let state = js_sys::Object::new();
         for (k, v) in hook.state {
             set(&state, k, *v);
@@ -101,6 +134,14 @@ mod imp {
         None
     }
 
+    /// The page's address without its hash: none natively.
+    pub(crate) fn page_url() -> String {
+        String::new()
+    }
+
+    /// Natively there is nowhere to download to: the views show no download buttons.
+    pub(crate) const DOWNLOAD: Option<fn(&str, &str)> = None;
+
     /// Replaces the URL hash without adding a history entry.
     pub(crate) fn write_hash(_hash: &str) {}
 
@@ -114,4 +155,4 @@ mod imp {
     pub(crate) fn publish_hook(_hook: &Hook<'_>) {}
 }
 
-pub(crate) use imp::{now_ms, publish_hook, read_hash, write_hash};
+pub(crate) use imp::{DOWNLOAD, now_ms, page_url, publish_hook, read_hash, write_hash};

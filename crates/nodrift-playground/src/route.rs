@@ -3,6 +3,10 @@
 
 use std::str::FromStr;
 
+use crate::input::{InputError, Limit, Notes, parse_f32};
+// The URL's number format is the input module's (lossless); re-exported for the views.
+pub(crate) use crate::input::{format_f32, join_f32};
+
 /// Parameters as ordered key-value pairs.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct Params(pub(crate) Vec<(String, String)>);
@@ -13,7 +17,7 @@ impl Params {
         self.0.push((key.to_owned(), value.to_string()));
     }
 
-    /// Adds a float with a compact, exact-enough representation.
+    /// Adds a float, written so that it reads back to the same bits.
     pub(crate) fn push_f32(&mut self, key: &str, value: f32) {
         self.push(key, format_f32(value));
     }
@@ -33,46 +37,64 @@ impl Params {
         self.raw(key).and_then(|v| v.parse().ok())
     }
 
-    /// A finite float.
+    /// The float at `key`, checked as the widget for it checks a typed value: `None` when the
+    /// key is absent; refused (with a note, `None`) when it is not a finite number; moved into
+    /// `limit` (with a note) when outside it.
     #[must_use]
-    pub(crate) fn f32(&self, key: &str) -> Option<f32> {
-        self.get::<f32>(key).filter(|v| v.is_finite())
+    pub(crate) fn f32_in(&self, key: &str, limit: Limit, notes: &mut Notes) -> Option<f32> {
+        let v = match parse_f32(self.raw(key)?) {
+            Ok(v) => v,
+            Err(e) => {
+                notes.add(key, format_args!("{e}, ignored"));
+                return None;
+            }
+        };
+        Some(clamp_noted(key, v, limit, notes))
     }
 
-    /// `n` comma-separated finite floats.
+    /// `N` comma-separated floats at `key`, each checked as by [`Params::f32_in`]; the whole
+    /// key is ignored (with a note) when one is not a finite number or the count is wrong.
     #[must_use]
-    pub(crate) fn floats<const N: usize>(&self, key: &str) -> Option<[f32; N]> {
+    pub(crate) fn floats_in<const N: usize>(
+        &self,
+        key: &str,
+        limit: Limit,
+        notes: &mut Notes,
+    ) -> Option<[f32; N]> {
         let raw = self.raw(key)?;
-        let values: Vec<f32> = raw
-            .split(',')
-            .map(|s| s.trim().parse::<f32>())
-            .collect::<Result<_, _>>()
-            .ok()?;
-        let arr: [f32; N] = values.try_into().ok()?;
-        arr.iter().all(|v| v.is_finite()).then_some(arr)
+        let parts: Vec<&str> = raw.split(',').collect();
+        if parts.len() != N {
+            notes.add(
+                key,
+                format_args!("{} numbers where {N} are needed, ignored", parts.len()),
+            );
+            return None;
+        }
+        let mut out = [0.0; N];
+        for (o, part) in out.iter_mut().zip(parts) {
+            match parse_f32(part) {
+                Ok(v) => *o = v,
+                Err(e) => {
+                    notes.add(key, format_args!("{e}, ignored"));
+                    return None;
+                }
+            }
+        }
+        for o in &mut out {
+            *o = clamp_noted(key, *o, limit, notes);
+        }
+        Some(out)
     }
 }
 
-/// Formats a float with at most 5 significant decimals, trimming zeros.
-#[must_use]
-pub(crate) fn format_f32(v: f32) -> String {
-    let s = format!("{v:.5}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_owned()
-    } else {
-        s.to_owned()
+/// `v` moved into `limit`, with a note when it was outside.
+fn clamp_noted(key: &str, v: f32, limit: Limit, notes: &mut Notes) -> f32 {
+    let c = limit.clamp(v);
+    if c.to_bits() != v.to_bits() {
+        let e = InputError::OutOfRange { value: v, limit };
+        notes.add(key, format_args!("{e}, set to {}", format_f32(c)));
     }
-}
-
-/// Comma-joined floats.
-#[must_use]
-pub(crate) fn join_f32(values: &[f32]) -> String {
-    values
-        .iter()
-        .map(|v| format_f32(*v))
-        .collect::<Vec<_>>()
-        .join(",")
+    c
 }
 
 /// A parsed hash.
@@ -168,9 +190,32 @@ mod tests {
         let s = r.format();
         assert_eq!(s, "#gimbal?order=XYZ-ext&a=0.5&angles=1,-2.5,0");
         assert_eq!(Route::parse(&s), r);
+        let mut notes = Notes::default();
+        let l = Limit::new("angle", -180.0, 180.0);
         assert_eq!(
-            Route::parse(&s).params.floats::<3>("angles"),
+            Route::parse(&s)
+                .params
+                .floats_in::<3>("angles", l, &mut notes),
             Some([1.0, -2.5, 0.0])
         );
+        assert!(notes.0.is_empty());
+    }
+
+    #[test]
+    fn hostile_values_are_refused_or_clamped_with_a_note() {
+        let p = Route::parse("#x?a=NaN&b=1e30&c=-inf,0,0&d=1,2&e=abc&f=-5,0.5,1e-30").params;
+        let l = Limit::new("v", -1.0, 1.0);
+        let mut notes = Notes::default();
+        assert_eq!(p.f32_in("a", l, &mut notes), None);
+        assert_eq!(p.f32_in("b", l, &mut notes), Some(1.0));
+        assert_eq!(p.floats_in::<3>("c", l, &mut notes), None);
+        assert_eq!(p.floats_in::<3>("d", l, &mut notes), None);
+        assert_eq!(p.f32_in("e", l, &mut notes), None);
+        assert_eq!(p.f32_in("missing", l, &mut notes), None);
+        assert_eq!(notes.0.len(), 5, "{notes:?}");
+        let f = p.floats_in::<3>("f", l, &mut notes);
+        assert_eq!(f, Some([-1.0, 0.5, 1e-30]));
+        assert_eq!(notes.0.len(), 6);
+        assert!(notes.0[5].contains("set to -1"), "{}", notes.0[5]);
     }
 }

@@ -8,6 +8,7 @@
 use nodrift::euler::{self, Axis, EulerOrder};
 use nodrift::glam::{Mat4, Quat, Vec3};
 
+use crate::input::{Limit, Notes};
 use crate::route::{self, Params};
 use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{Orbit, caption, colors, viewport};
@@ -25,6 +26,8 @@ pub(crate) struct GimbalView {
     phase: f32,
     orbit: Orbit,
     drag_from: Option<Vec3>,
+    /// What a link's values needed (refused or moved into their limits).
+    notes: Notes,
 }
 
 impl Default for GimbalView {
@@ -40,6 +43,7 @@ impl Default for GimbalView {
             phase: 0.0,
             orbit: Orbit::new(Vec3::ZERO, 4.6),
             drag_from: None,
+            notes: Notes::default(),
         }
     }
 }
@@ -49,6 +53,17 @@ fn axis_color(a: Axis) -> [f32; 4] {
         Axis::X => [0.9, 0.3, 0.28, 1.0],
         Axis::Y => [0.35, 0.8, 0.35, 1.0],
         Axis::Z => [0.35, 0.5, 0.95, 1.0],
+    }
+}
+
+/// The range of angle `i` (0, 1, 2 = a, b, c) in `order`, degrees: its slider's and its
+/// link value's. The middle angle covers its singular values at the ends: -90 to 90 for
+/// Tait-Bryan orders, 0 to 180 for proper Euler ones.
+fn angle_limit(order: EulerOrder, i: usize) -> Limit {
+    match (i, order.is_proper()) {
+        (1, true) => Limit::new("b (degrees)", 0.0, 180.0),
+        (1, false) => Limit::new("b (degrees)", -90.0, 90.0),
+        _ => Limit::new(["a (degrees)", "", "c (degrees)"][i], -180.0, 180.0),
     }
 }
 
@@ -122,6 +137,7 @@ impl GimbalView {
         ui.heading("Gimbal lock");
         ui.label("Three rings, one per Euler angle. Each ring turns about its axis and carries the rings inside it; the plane rides in the innermost.");
         ui.add_space(6.0);
+        self.notes.ui(ui);
         let mut changed = false;
         ui.horizontal(|ui| {
             ui.label("order");
@@ -141,17 +157,9 @@ impl GimbalView {
         let axes = self.order.axes();
         let [lo, hi] = self.order.singular_middle_angles().map(deg);
         for (i, axis) in axes.into_iter().enumerate() {
-            let range = if i == 1 {
-                if self.order.is_proper() {
-                    0.0..=180.0
-                } else {
-                    -90.0..=90.0
-                }
-            } else {
-                -180.0..=180.0
-            };
             let r = ui.add(
-                egui::Slider::new(&mut self.angles[i], range)
+                angle_limit(self.order, i)
+                    .slider(&mut self.angles[i])
                     .step_by(0.5)
                     .suffix("°")
                     .text(format!("{} about {}", angle_letter(i), axis.letter())),
@@ -459,14 +467,32 @@ impl View for GimbalView {
     }
 
     fn apply(&mut self, p: &Params) {
+        // From the defaults, as a fresh load (only the camera stays).
+        *self = Self {
+            orbit: self.orbit,
+            ..Self::default()
+        };
+        let mut notes = Notes::default();
         if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
             self.order = o;
         }
-        if let Some(a) = p.floats::<3>("angles") {
-            self.angles = a;
+        // Each angle against its own slider's range (the middle one's depends on the order).
+        let all = Limit::new("angle", -180.0, 180.0);
+        if let Some(a) = p.floats_in::<3>("angles", all, &mut notes) {
+            for (i, v) in a.into_iter().enumerate() {
+                let limit = angle_limit(self.order, i);
+                let c = limit.clamp(v);
+                if let Err(e) = limit.check(v) {
+                    notes.add(
+                        "angles",
+                        format_args!("{e}, set to {}", route::format_f32(c)),
+                    );
+                }
+                self.angles[i] = c;
+            }
         }
         if let Some(b) = p
-            .floats::<4>("ball")
+            .floats_in::<4>("ball", Limit::new("ball component", -1e6, 1e6), &mut notes)
             .and_then(|b| nodrift::quat::normalize(Quat::from_array(b)).ok())
         {
             self.ball = b;
@@ -475,6 +501,7 @@ impl View for GimbalView {
             self.follow = true;
             self.ball = self.q();
         }
+        self.notes = notes;
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
@@ -563,5 +590,43 @@ mod tests {
         assert_eq!(v.order.to_string(), "XZX-ext");
         assert_eq!(v.params().raw("angles"), Some("10,0,20"));
         assert!(euler::is_gimbal_locked(v.order, v.q()));
+    }
+
+    #[test]
+    fn hostile_angles_land_inside_the_sliders_and_round_trip() {
+        for hash in [
+            "#gimbal?order=ZYX&angles=1e30,-1e30,NaN",
+            "#gimbal?order=ZYX&angles=1e30,-1e30,7",
+            "#gimbal?order=ZXZ&angles=-200,-5,1e-30",
+            "#gimbal?order=XYZ&angles=10,89.9,-0.1&ball=0,0,0,0",
+            "#gimbal?angles=1,2,3&ball=1e-7,0,0,1",
+        ] {
+            let mut v = GimbalView::default();
+            v.apply(&crate::route::Route::parse(hash).params);
+            for i in 0..3 {
+                assert!(
+                    angle_limit(v.order, i).check(v.angles[i]).is_ok(),
+                    "{hash}: {:?}",
+                    v.angles
+                );
+            }
+            let link = crate::route::Route {
+                view: "gimbal".into(),
+                params: v.params(),
+            }
+            .format();
+            let mut w = GimbalView::default();
+            w.apply(&crate::route::Route::parse(&link).params);
+            assert_eq!(
+                (w.order, w.angles, w.follow),
+                (v.order, v.angles, v.follow),
+                "{link}"
+            );
+            assert_eq!(
+                w.ball.to_array().map(f32::to_bits),
+                v.ball.to_array().map(f32::to_bits),
+                "{link}"
+            );
+        }
     }
 }

@@ -10,6 +10,7 @@ use egui_plot::{Corner, Legend, Line, Plot, PlotPoints, VLine};
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat4, Quat, Vec3};
 
+use crate::input::{Limit, Notes, drag};
 use crate::route::{self, Params};
 use crate::scene::mesh::Mesh;
 use crate::scene::{Scene, Shading, StaticMesh};
@@ -52,6 +53,13 @@ impl Method {
     }
 }
 
+/// Each key angle, degrees: the range of the key fields and of the link's `k0`..`k3`.
+const KEY: Limit = Limit::new("key angle (degrees)", -720.0, 720.0);
+/// The time along the keys.
+const T: Limit = Limit::new("t", 0.0, 1.0);
+/// The URL keys of the keys; also how many there can be.
+const KEY_NAMES: [&str; 4] = ["k0", "k1", "k2", "k3"];
+
 const SAMPLES: usize = 240;
 const SPHERE: f32 = 1.25;
 
@@ -63,6 +71,8 @@ pub(crate) struct InterpView {
     t: f32,
     playing: bool,
     seconds_per_pass: f32,
+    /// What a link's values needed (refused or moved into their limits).
+    notes: Notes,
     orbit: Orbit,
 }
 
@@ -74,6 +84,7 @@ impl Default for InterpView {
             t: 0.0,
             playing: true,
             seconds_per_pass: 6.0,
+            notes: Notes::default(),
             orbit: Orbit::new(Vec3::ZERO, 3.9),
         }
     }
@@ -157,13 +168,14 @@ impl InterpView {
         ui.heading("Interpolation");
         ui.label("The same keys, four ways. Euler lerp blends the three angles; slerp follows the great circle at constant speed; nlerp follows it at varying speed; squad bends smoothly through every key.");
         ui.add_space(6.0);
+        self.notes.ui(ui);
         ui.horizontal(|ui| {
             let r = ui.button(if self.playing { "Pause" } else { "Play" });
             cx.widgets.mark("interp:play", r.rect);
             if r.clicked() {
                 self.playing = !self.playing;
             }
-            let r = ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"));
+            let r = ui.add(T.slider(&mut self.t).text("t"));
             cx.widgets.mark("interp:t", r.rect);
             if r.dragged() || r.changed() {
                 self.playing = false;
@@ -186,12 +198,13 @@ impl InterpView {
             ui.horizontal(|ui| {
                 ui.label(format!("key {i}"));
                 for c in 0..3 {
-                    ui.add(
-                        egui::DragValue::new(&mut key[c])
+                    let r = ui.add(
+                        drag(&mut key[c], KEY)
                             .speed(1.0)
                             .suffix("°")
                             .prefix(format!("{} ", axes[c])),
                     );
+                    cx.widgets.mark(&format!("interp:key-{i}-{c}"), r.rect);
                 }
                 if i >= 2 && ui.small_button("remove").clicked() {
                     remove = Some(i);
@@ -201,13 +214,13 @@ impl InterpView {
         if let Some(i) = remove {
             self.keys.remove(i);
         }
-        if self.keys.len() < 4 {
+        if self.keys.len() < KEY_NAMES.len() {
             let r = ui.button("add key");
             cx.widgets.mark("interp:add-key", r.rect);
             if r.clicked() {
                 let last = self.keys.last().copied().unwrap_or_default();
-                self.keys
-                    .push([last[0] + 60.0, -last[1] * 0.5, last[2] - 45.0]);
+                let next = [last[0] + 60.0, -last[1] * 0.5, last[2] - 45.0];
+                self.keys.push(next.map(|v| KEY.clamp(v)));
             }
         }
         ui.label(egui::RichText::new("presets").strong());
@@ -395,6 +408,16 @@ impl View for InterpView {
             ("slerpLength", f64::from(a.lengths[1])),
             ("nlerpLength", f64::from(a.lengths[2])),
             ("squadLength", f64::from(a.lengths[3])),
+            (
+                "keyMaxAbs",
+                f64::from(
+                    self.keys
+                        .iter()
+                        .flatten()
+                        .fold(0.0_f32, |m, v| m.max(v.abs())),
+                ),
+            ),
+            ("notes", self.notes.0.len() as f64),
         ]
     }
 
@@ -402,7 +425,7 @@ impl View for InterpView {
         let mut p = Params::default();
         p.push("order", self.order);
         for (i, k) in self.keys.iter().enumerate() {
-            p.push(["k0", "k1", "k2", "k3"][i], route::join_f32(k));
+            p.push(KEY_NAMES[i], route::join_f32(k));
         }
         if !self.playing {
             p.push_f32("t", self.t);
@@ -411,20 +434,34 @@ impl View for InterpView {
     }
 
     fn apply(&mut self, p: &Params) {
+        // From the defaults, as a fresh load (only the camera stays).
+        *self = Self {
+            orbit: self.orbit,
+            ..Self::default()
+        };
+        let mut notes = Notes::default();
         if let Some(o) = p.raw("order").and_then(|s| s.parse().ok()) {
             self.order = o;
         }
-        let keys: Vec<[f32; 3]> = ["k0", "k1", "k2", "k3"]
+        // The keys up to the first missing or refused one; fewer than two keep the default
+        // keys, and the note says why.
+        let keys: Vec<[f32; 3]> = KEY_NAMES
             .iter()
-            .map_while(|k| p.floats::<3>(k))
+            .map_while(|k| p.floats_in::<3>(k, KEY, &mut notes))
             .collect();
         if keys.len() >= 2 {
             self.keys = keys;
+        } else if KEY_NAMES.iter().any(|k| p.raw(k).is_some()) {
+            notes.add(
+                "k0, k1",
+                "fewer than two valid keys: the default keys are shown",
+            );
         }
-        if let Some(t) = p.f32("t") {
-            self.t = t.clamp(0.0, 1.0);
+        if let Some(t) = p.f32_in("t", T, &mut notes) {
+            self.t = t;
             self.playing = false;
         }
+        self.notes = notes;
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
@@ -487,6 +524,68 @@ mod tests {
                 (lo.min(*s), hi.max(*s))
             });
         assert!((hi - lo) / hi > 0.05, "nlerp speed should vary: {lo} {hi}");
+    }
+
+    #[test]
+    fn hostile_keys_land_inside_the_limits_and_round_trip() {
+        for hash in [
+            "#interpolation?k0=-inf,0,0&k1=3e38,0,0",
+            "#interpolation?k0=1e30,-1e30,0&k1=1e-30,0,0&t=7",
+            "#interpolation?k0=1,2,3&k1=NaN,0,0&k2=4,5,6",
+            "#interpolation?k0=0.1,0.2,0.3&k1=170,10,0&k2=-170,1e-7,0&t=0.3333333",
+        ] {
+            let mut v = InterpView::default();
+            v.apply(&crate::route::Route::parse(hash).params);
+            assert!(v.keys.len() >= 2);
+            assert!(
+                v.keys.iter().flatten().all(|a| KEY.check(*a).is_ok()),
+                "{hash}: {:?}",
+                v.keys
+            );
+            assert!(T.check(v.t).is_ok());
+            let link = crate::route::Route {
+                view: "interpolation".into(),
+                params: v.params(),
+            }
+            .format();
+            // The widest key fits a field: no 39-digit numbers.
+            assert!(
+                link.split(['?', '=', ',', '&']).all(|x| x.len() < 16),
+                "{link}"
+            );
+            let mut w = InterpView::default();
+            w.apply(&crate::route::Route::parse(&link).params);
+            assert_eq!(w.keys, v.keys, "{hash} -> {link}");
+            assert!(
+                w.notes.0.is_empty(),
+                "{link} reloads with notes {:?}",
+                w.notes
+            );
+            let again = crate::route::Route {
+                view: "interpolation".into(),
+                params: w.params(),
+            }
+            .format();
+            assert_eq!(again, link);
+        }
+        // A refused middle key: the keys before it, and a note.
+        let mut v = InterpView::default();
+        v.apply(&crate::route::Route::parse("#interpolation?k0=1,2,3&k1=4,5,6&k2=NaN,0,0").params);
+        assert_eq!(v.keys, vec![[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
+        assert_eq!(v.notes.0.len(), 1);
+    }
+
+    #[test]
+    fn a_link_on_an_open_view_gives_what_a_fresh_load_gives() {
+        let mut open = InterpView::default();
+        open.apply(
+            &crate::route::Route::parse("#interpolation?order=XYZ&k0=1,2,3&k1=4,5,6&t=0.5").params,
+        );
+        open.apply(&crate::route::Route::parse("#interpolation?k0=9,9,9&k1=8,8,8").params);
+        let mut fresh = InterpView::default();
+        fresh.apply(&crate::route::Route::parse("#interpolation?k0=9,9,9&k1=8,8,8").params);
+        assert_eq!(open.params(), fresh.params());
+        assert_eq!((open.order, open.playing), (fresh.order, fresh.playing));
     }
 
     #[test]

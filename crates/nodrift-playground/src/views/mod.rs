@@ -8,6 +8,7 @@
 use crate::route::Params;
 use crate::scene::Scene;
 
+pub(crate) mod clipboard;
 pub(crate) mod common;
 pub(crate) mod conversions;
 pub(crate) mod drift;
@@ -71,6 +72,10 @@ pub(crate) struct ViewContext<'a> {
     pub(crate) dt: f32,
     /// A wall clock in milliseconds, for budgeting work within a frame.
     pub(crate) now_ms: fn() -> f64,
+    /// The last text an export button copied (kept by the shell for the test hook).
+    pub(crate) copied: &'a mut Option<String>,
+    /// Saves a text as a file (`name`, `text`); `None` where the host cannot.
+    pub(crate) download: Option<fn(&str, &str)>,
 }
 
 /// Named screen rectangles of widgets, published for the end-to-end tests.

@@ -216,20 +216,10 @@ pub(crate) fn median(values: &[f64]) -> f64 {
         .unwrap_or(0.0)
 }
 
-/// A distance for the URL: four significant digits (`1e7`, `2.5e3`).
+/// A distance for the URL: the shortest text that reads back to the same f64 (`1e7`,
+/// `2500`, `31622.776601683792`), so that a link reloads exactly where the slider was.
 pub(crate) fn format_distance(d: f64) -> String {
-    let s = format!("{d:.3e}");
-    match s.split_once('e') {
-        Some((m, e)) => {
-            let m = if m.contains('.') {
-                m.trim_end_matches('0').trim_end_matches('.')
-            } else {
-                m
-            };
-            format!("{m}e{e}")
-        }
-        None => s,
-    }
+    crate::input::format_f64(d)
 }
 
 /// The Large worlds view.
@@ -325,6 +315,8 @@ impl WorldsView {
         let mut d = self.distance;
         let r = ui.add(
             egui::Slider::new(&mut d, MIN_DISTANCE..=MAX_DISTANCE)
+                // Typed text as the link's value is read: NaN and infinities refused.
+                .custom_parser(|s| crate::input::parse_f64(s).ok())
                 .logarithmic(true)
                 .suffix(" m")
                 .text("distance from origin"),
@@ -645,9 +637,12 @@ impl View for WorldsView {
     }
 
     fn apply(&mut self, p: &Params) {
-        if let Some(d) = p.get::<f64>("distance").filter(|d| d.is_finite()) {
-            self.set_distance(d);
-        }
+        // A missing or refused distance is the default, as on a fresh load.
+        let d = p
+            .raw("distance")
+            .and_then(|d| crate::input::parse_f64(d).ok())
+            .unwrap_or(DEFAULT_DISTANCE);
+        self.set_distance(d);
         self.paused = matches!(p.raw("paused"), Some("1" | "true"));
     }
 
@@ -738,7 +733,13 @@ mod tests {
     #[test]
     fn hash_round_trip_and_limits() {
         assert_eq!(format_distance(1.0e7), "1e7");
-        assert_eq!(format_distance(2500.0), "2.5e3");
+        assert_eq!(format_distance(2500.0), "2500");
+        for d in [1.0, 31_622.776_601_683_792, 1.0e8, 123_456_789.0e-3] {
+            assert_eq!(
+                format_distance(d).parse::<f64>().map(f64::to_bits),
+                Ok(d.to_bits())
+            );
+        }
         let mut v = WorldsView::default();
         assert_eq!(v.params().raw("distance"), Some("1e7"));
         assert_eq!(v.params().raw("paused"), None);
@@ -748,7 +749,7 @@ mod tests {
         v.apply(&p);
         assert_eq!(v.distance, 1000.0);
         assert!(v.paused);
-        assert_eq!(v.params().raw("distance"), Some("1e3"));
+        assert_eq!(v.params().raw("distance"), Some("1000"));
         assert_eq!(v.params().raw("paused"), Some("1"));
         // The slider's limits.
         let mut p = Params::default();
@@ -768,6 +769,6 @@ mod tests {
         let mut p = Params::default();
         p.push("distance", "nan");
         v.apply(&p);
-        assert_eq!(v.distance, 1.0e8);
+        assert_eq!(v.distance, DEFAULT_DISTANCE, "as a fresh load");
     }
 }

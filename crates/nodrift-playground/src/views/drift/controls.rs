@@ -4,7 +4,8 @@
 use nodrift::drift::{self, RotationSource, human_duration};
 use nodrift::glam::Vec3;
 
-use super::{DriftView, Speed, fmt_int};
+use super::{AXIS, DEG, DriftView, SCALE, Speed, fmt_int};
+use crate::input::{ERROR_COLOR, drag};
 // `View` for `frames_simulated`.
 use crate::views::{View as _, ViewContext};
 
@@ -14,8 +15,9 @@ impl DriftView {
         ui.heading("Matrix drift");
         ui.label("Every frame each strategy sets the rotation of its own 4x4 pose. The naive one reads the scale back from the matrix, so f32 rounding feeds on itself.");
         ui.add_space(6.0);
+        self.notes.ui(ui);
         let mut changed = self.run_controls(ui, cx);
-        changed |= self.parameters(ui);
+        changed |= self.parameters(ui, cx);
         changed |= self.exaggerate_controls(ui, cx);
         if changed {
             self.restart();
@@ -112,7 +114,7 @@ impl DriftView {
 
     /// Scale, turn per frame, axis, rotation source, quantization grid. Returns whether one
     /// changed.
-    fn parameters(&mut self, ui: &mut egui::Ui) -> bool {
+    fn parameters(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
         let mut changed = false;
         ui.separator();
         ui.label(egui::RichText::new("Parameters").strong());
@@ -125,10 +127,9 @@ impl DriftView {
                     changed |= ui.checkbox(&mut self.uniform, "uniform").changed();
                     if self.uniform {
                         let mut s = self.params.scale.x;
-                        if ui
-                            .add(egui::Slider::new(&mut s, 0.01..=100.0).logarithmic(true))
-                            .changed()
-                        {
+                        let r = ui.add(SCALE.slider(&mut s).logarithmic(true));
+                        cx.widgets.mark("drift:scale", r.rect);
+                        if r.changed() {
                             self.params.scale = Vec3::splat(s);
                             changed = true;
                         }
@@ -136,11 +137,7 @@ impl DriftView {
                         ui.horizontal(|ui| {
                             for c in 0..3 {
                                 changed |= ui
-                                    .add(
-                                        egui::DragValue::new(&mut self.params.scale[c])
-                                            .speed(0.01)
-                                            .range(0.001..=1000.0),
-                                    )
+                                    .add(drag(&mut self.params.scale[c], SCALE).speed(0.01))
                                     .changed();
                             }
                         });
@@ -149,27 +146,18 @@ impl DriftView {
                 ui.end_row();
 
                 ui.label("turn per frame");
-                let mut d = self.params.angle_per_frame.to_degrees();
-                if ui
-                    .add(
-                        egui::Slider::new(&mut d, 0.001..=10.0)
-                            .logarithmic(true)
-                            .suffix("°"),
-                    )
-                    .changed()
-                {
-                    self.params.angle_per_frame = d.to_radians();
-                    changed = true;
-                }
+                let r = ui.add(DEG.slider(&mut self.deg).logarithmic(true).suffix("°"));
+                cx.widgets.mark("drift:deg", r.rect);
+                changed |= r.changed();
                 ui.end_row();
 
                 ui.label("axis");
                 ui.vertical(|ui| {
                     ui.horizontal(|ui| {
                         for c in 0..3 {
-                            changed |= ui
-                                .add(egui::DragValue::new(&mut self.params.axis[c]).speed(0.02))
-                                .changed();
+                            let r = ui.add(drag(&mut self.params.axis[c], AXIS).speed(0.02));
+                            cx.widgets.mark(&format!("drift:axis-{c}"), r.rect);
+                            changed |= r.changed();
                         }
                     });
                     ui.horizontal(|ui| {
@@ -185,6 +173,11 @@ impl DriftView {
                             }
                         }
                     });
+                    // The core's refusal (a zero axis is the only one the limits let
+                    // through), at the field.
+                    if let Some(e) = &self.error {
+                        ui.colored_label(ERROR_COLOR, format!("nodrift: {e}"));
+                    }
                 });
                 ui.end_row();
 
@@ -220,7 +213,7 @@ impl DriftView {
                 ui.label("quantize grid");
                 changed |= ui
                     .add(
-                        egui::Slider::new(&mut self.grid_log2, 1..=20)
+                        egui::Slider::new(&mut self.grid_log2, super::GRID_LOG2)
                             .custom_formatter(|v, _| format!("1/{}", 1_u64 << (v as u32))),
                     )
                     .changed();
@@ -244,7 +237,7 @@ impl DriftView {
         changed |= r.changed();
         ui.add_enabled_ui(self.exaggerate, |ui| {
             changed |= ui
-                .add(egui::Slider::new(&mut self.bits, 2..=22).text("mantissa bits"))
+                .add(egui::Slider::new(&mut self.bits, super::BITS).text("mantissa bits"))
                 .changed();
         });
         ui.label(

@@ -11,14 +11,26 @@
 use nodrift::drift::{Params, RotationSource, Simulator, Strategy};
 use nodrift::glam::Vec3;
 
+use crate::input::{Limit, Notes};
 use crate::route::{self, Params as HashParams};
 use crate::view3d::Orbit;
 use crate::views::{View, ViewContext};
 
 mod controls;
+mod export;
 mod plot;
 mod table;
 mod viewports;
+
+/// The scale (uniform or per axis): the range of its slider, its fields and its URL value.
+pub(super) const SCALE: Limit = Limit::new("scale", 0.001, 1000.0);
+/// The turn per frame in degrees: its slider's and its URL value's range.
+pub(super) const DEG: Limit = Limit::new("turn per frame (degrees)", 0.001, 10.0);
+/// Each component of the axis (the core refuses a zero axis).
+pub(super) const AXIS: Limit = Limit::new("axis component", -1000.0, 1000.0);
+/// The quantize grid's exponent (a grid of 2^-n) and the exaggerated mantissa bits.
+const GRID_LOG2: core::ops::RangeInclusive<u32> = 1..=20;
+const BITS: core::ops::RangeInclusive<u32> = 2..=22;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Speed {
@@ -96,11 +108,20 @@ fn seed_verdict(s: Strategy) -> &'static str {
 /// The Drift view.
 pub(crate) struct DriftView {
     params: Params,
+    /// The turn per frame in degrees, as typed or linked: the source of `params`'s radians,
+    /// kept so that the URL gets back exactly the number it gave.
+    deg: f32,
     uniform: bool,
     exaggerate: bool,
     bits: u32,
     grid_log2: u32,
-    sim: Result<Simulator, nodrift::Error>,
+    /// The simulator of the last parameters the core accepted (`None` only if it never
+    /// accepted any).
+    sim: Option<Simulator>,
+    /// Why the core refused the current parameters; the results shown are then stale.
+    error: Option<nodrift::Error>,
+    /// What a link's values needed (refused or moved into their limits).
+    notes: Notes,
     speed: Speed,
     fast_forward: Option<(u64, u64)>,
     chunk: u64,
@@ -114,11 +135,14 @@ impl Default for DriftView {
         let params = Params::default();
         let mut v = Self {
             params,
+            deg: params.angle_per_frame.to_degrees(),
             uniform: true,
             exaggerate: false,
             bits: 10,
             grid_log2: 10,
-            sim: Simulator::new(params),
+            sim: None,
+            error: None,
+            notes: Notes::default(),
             speed: Speed::Hundred,
             fast_forward: None,
             chunk: 2_000,
@@ -135,12 +159,23 @@ impl DriftView {
     fn restart(&mut self) {
         self.params.mantissa_bits = self.exaggerate.then_some(self.bits);
         self.params.quantize_grid = (-(self.grid_log2 as f32)).exp2();
-        self.sim = Simulator::new(self.params);
+        self.params.angle_per_frame = self.deg.to_radians();
+        // A refusal keeps the last accepted simulator: its results stay on screen, greyed.
+        match Simulator::new(self.params) {
+            Ok(sim) => {
+                self.sim = Some(sim);
+                self.error = None;
+            }
+            Err(e) => self.error = Some(e),
+        }
         self.fast_forward = None;
     }
 
     fn step(&mut self, cx: &ViewContext<'_>) {
-        let Ok(sim) = &mut self.sim else { return };
+        let Some(sim) = &mut self.sim else { return };
+        if self.error.is_some() {
+            return;
+        }
         if let Some((_, target)) = self.fast_forward {
             // Fast-forward in chunks sized to about 10 ms per UI frame.
             let budget = 10.0;
@@ -177,13 +212,23 @@ impl DriftView {
 
     /// The right side: 3D, plot, tables.
     fn results(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
-        let Ok(sim) = &self.sim else { return };
+        let Some(sim) = &self.sim else { return };
+        if let Some(e) = &self.error {
+            // Same layout, greyed: the last results the core computed, marked as such.
+            ui.colored_label(
+                crate::input::ERROR_COLOR,
+                format!("stale: results of the last accepted parameters (nodrift: {e})"),
+            );
+            ui.multiply_opacity(0.4);
+        }
         let full = ui.available_width();
         let h3d = (ui.available_height() * 0.36).clamp(200.0, 340.0);
         viewports::show(ui, cx, &mut self.orbit, sim, full, h3d);
         plot::show(ui, cx, sim, &mut self.show_orthogonality);
+        export::buttons(ui, cx, "curves", || export::curves_csv(sim));
         ui.add_space(6.0);
         table::seed_table(ui, sim, self.exaggerate.then_some(self.bits));
+        export::buttons(ui, cx, "seed-table", || export::seed_table_csv(sim));
         ui.add_space(6.0);
         table::summary(ui, sim);
     }
@@ -212,8 +257,17 @@ impl View for DriftView {
             ),
             ("exaggerate", f64::from(u8::from(self.exaggerate))),
             ("simRate", self.sim_rate),
+            ("scaleX", f64::from(self.params.scale.x)),
+            ("scaleY", f64::from(self.params.scale.y)),
+            ("scaleZ", f64::from(self.params.scale.z)),
+            ("deg", f64::from(self.deg)),
+            ("axisX", f64::from(self.params.axis.x)),
+            ("axisY", f64::from(self.params.axis.y)),
+            ("axisZ", f64::from(self.params.axis.z)),
+            ("stale", f64::from(u8::from(self.error.is_some()))),
+            ("notes", self.notes.0.len() as f64),
         ];
-        if let Ok(sim) = &self.sim {
+        if let Some(sim) = &self.sim {
             v.push(("naiveMaxError", sim.result(Strategy::Naive).max_scale_error));
             v.push(("trsMaxError", sim.result(Strategy::Trs).max_scale_error));
         }
@@ -232,7 +286,7 @@ impl View for DriftView {
         } else {
             p.push("scale", route::join_f32(&s.to_array()));
         }
-        p.push_f32("deg", self.params.angle_per_frame.to_degrees());
+        p.push_f32("deg", self.deg);
         p.push("axis", route::join_f32(&self.params.axis.to_array()));
         p.push("source", self.params.source.name());
         p.push("grid", self.grid_log2);
@@ -244,30 +298,37 @@ impl View for DriftView {
     }
 
     fn apply(&mut self, p: &HashParams) {
-        if let Some(s) = p.floats::<3>("scale") {
-            self.params.scale = Vec3::from_array(s);
-            self.uniform = s[0] == s[1] && s[1] == s[2];
-        } else if let Some(s) = p.f32("scale") {
+        // From the defaults, as a fresh load: keys the link does not have do not keep the
+        // values of an earlier link. Only the camera stays.
+        *self = Self {
+            orbit: self.orbit,
+            ..Self::default()
+        };
+        let mut notes = Notes::default();
+        if p.raw("scale").is_some_and(|s| s.contains(',')) {
+            if let Some(s) = p.floats_in::<3>("scale", SCALE, &mut notes) {
+                self.params.scale = Vec3::from_array(s);
+                self.uniform = s[0] == s[1] && s[1] == s[2];
+            }
+        } else if let Some(s) = p.f32_in("scale", SCALE, &mut notes) {
             self.params.scale = Vec3::splat(s);
             self.uniform = true;
         }
-        if let Some(d) = p.f32("deg") {
-            self.params.angle_per_frame = d.to_radians();
+        if let Some(d) = p.f32_in("deg", DEG, &mut notes) {
+            self.deg = d;
         }
-        if let Some(a) = p.floats::<3>("axis") {
+        if let Some(a) = p.floats_in::<3>("axis", AXIS, &mut notes) {
             self.params.axis = Vec3::from_array(a);
         }
         if let Some(source) = p.get::<RotationSource>("source") {
             self.params.source = source;
         }
         if let Some(g) = p.get::<u32>("grid") {
-            self.grid_log2 = g.clamp(1, 20);
+            self.grid_log2 = g.clamp(*GRID_LOG2.start(), *GRID_LOG2.end());
         }
         if let Some(b) = p.get::<u32>("bits") {
             self.exaggerate = true;
-            self.bits = b.clamp(2, 22);
-        } else {
-            self.exaggerate = false;
+            self.bits = b.clamp(*BITS.start(), *BITS.end());
         }
         if let Some(s) = p
             .raw("speed")
@@ -275,6 +336,7 @@ impl View for DriftView {
         {
             self.speed = s;
         }
+        self.notes = notes;
         self.restart();
     }
 
@@ -310,15 +372,7 @@ impl View for DriftView {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
             });
         egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| match &self.sim {
-                Err(e) => {
-                    ui.colored_label(
-                        egui::Color32::LIGHT_RED,
-                        format!("nodrift rejected the parameters: {e}"),
-                    );
-                }
-                Ok(_) => self.results(ui, cx),
-            });
+            egui::ScrollArea::vertical().show(ui, |ui| self.results(ui, cx));
         });
         self.speed != Speed::Paused || self.fast_forward.is_some()
     }
@@ -364,5 +418,99 @@ mod tests {
         assert_eq!(back.raw("bits"), Some("8"));
         assert_eq!(back.raw("scale"), Some("2"));
         assert_eq!(back.raw("deg"), Some("0.5"));
+    }
+
+    /// The links: each value ends inside its widget's limits, and the link written
+    /// back reloads to the same state and the same link.
+    #[test]
+    fn hostile_links_land_inside_the_limits_and_round_trip() {
+        for hash in [
+            "#drift?scale=-5&deg=-1",
+            "#drift?scale=1e30&deg=1e30",
+            "#drift?scale=1e-30&deg=1e-30",
+            "#drift?scale=NaN&deg=inf&axis=-inf,0,1",
+            "#drift?scale=2,1e-7,3e38&axis=0,0,0",
+            "#drift?scale=0.0573&deg=0.0573&axis=1e-7,2,3",
+            "#drift?bits=99&grid=0&speed=7",
+        ] {
+            let mut v = DriftView::default();
+            v.apply(&crate::route::Route::parse(hash).params);
+            for c in 0..3 {
+                assert!(
+                    SCALE.check(v.params.scale[c]).is_ok(),
+                    "{hash}: {:?}",
+                    v.params.scale
+                );
+                assert!(AXIS.check(v.params.axis[c]).is_ok(), "{hash}");
+            }
+            assert!(DEG.check(v.deg).is_ok(), "{hash}: {}", v.deg);
+            assert!(
+                BITS.contains(&v.bits) && GRID_LOG2.contains(&v.grid_log2),
+                "{hash}"
+            );
+            let link = crate::route::Route {
+                view: "drift".into(),
+                params: v.params(),
+            }
+            .format();
+            assert!(!link.contains("inf") && !link.contains("NaN"), "{link}");
+            let mut w = DriftView::default();
+            w.apply(&crate::route::Route::parse(&link).params);
+            assert_eq!(w.params, v.params, "{hash} -> {link}");
+            assert_eq!(
+                (w.deg.to_bits(), w.uniform, w.exaggerate, w.bits),
+                (v.deg.to_bits(), v.uniform, v.exaggerate, v.bits)
+            );
+            let again = crate::route::Route {
+                view: "drift".into(),
+                params: w.params(),
+            }
+            .format();
+            assert_eq!(again, link);
+        }
+    }
+
+    #[test]
+    fn a_link_on_an_open_view_gives_what_a_fresh_load_gives() {
+        let mut open = DriftView::default();
+        open.apply(&crate::route::Route::parse("#drift?scale=3&deg=2&bits=8&axis=0,1,0").params);
+        open.apply(&crate::route::Route::parse("#drift?deg=1").params);
+        let mut fresh = DriftView::default();
+        fresh.apply(&crate::route::Route::parse("#drift?deg=1").params);
+        assert_eq!(open.params, fresh.params);
+        assert_eq!(open.params(), fresh.params());
+    }
+
+    #[test]
+    fn a_refused_axis_keeps_the_last_results_and_marks_them_stale() {
+        let mut v = DriftView::default();
+        v.apply(&crate::route::Route::parse("#drift?axis=0,0,0").params);
+        assert!(v.error.is_some());
+        assert!(v.sim.is_some(), "the last valid results are kept");
+        assert_eq!(
+            v.hook_state()
+                .iter()
+                .find(|(k, _)| *k == "stale")
+                .map(|x| x.1),
+            Some(1.0)
+        );
+        let link = crate::route::Route {
+            view: "drift".into(),
+            params: v.params(),
+        }
+        .format();
+        assert!(link.contains("axis=0,0,0"), "{link}");
+    }
+
+    #[test]
+    fn link_notes_say_what_was_changed() {
+        let mut v = DriftView::default();
+        v.apply(&crate::route::Route::parse("#drift?scale=-5&deg=NaN").params);
+        assert_eq!(v.notes.0.len(), 2, "{:?}", v.notes);
+        assert!(
+            v.notes.0[0].contains("scale -5 is outside 0.001 to 1000, set to 0.001"),
+            "{:?}",
+            v.notes
+        );
     }
 }
