@@ -75,15 +75,6 @@ impl Limit {
         Ok(v)
     }
 
-    /// Parses and checks `s`.
-    ///
-    /// # Errors
-    ///
-    /// As [`parse_f32`] and [`Limit::check`].
-    pub(crate) fn parse(self, s: &str) -> Result<f32, InputError> {
-        parse_f32(s).and_then(|v| self.check(v))
-    }
-
     /// `v` moved into the limit (a finite `v` only).
     #[must_use]
     pub(crate) fn clamp(self, v: f32) -> f32 {
@@ -96,20 +87,21 @@ impl Limit {
         self.min..=self.max
     }
 
-    /// A slider over the limit whose typed text goes through [`Limit::parse`] (a refused text
-    /// leaves the value as it was).
+    /// A slider over the limit whose typed text goes through [`parse_f32`]: a text that is not
+    /// a finite number leaves the value as it was; a number outside the limit is moved into
+    /// it, as a link's value is ([`crate::route::Params::f32_in`]).
     pub(crate) fn slider(self, value: &mut f32) -> egui::Slider<'_> {
         egui::Slider::new(value, self.range()).custom_parser(move |s| parser(self, s))
     }
 }
 
-/// What the widgets' text parser returns: a value the limit accepts, or nothing (egui then
-/// keeps the old value).
+/// What the widgets' text parser returns: a finite number moved into the limit, or nothing
+/// (egui then keeps the old value).
 fn parser(limit: Limit, s: &str) -> Option<f64> {
-    limit.parse(s).ok().map(f64::from)
+    parse_f32(s).ok().map(|v| f64::from(limit.clamp(v)))
 }
 
-/// A drag value over the limit; typed text goes through [`Limit::parse`].
+/// A drag value over the limit; typed text as for [`Limit::slider`].
 pub(crate) fn drag(value: &mut f32, limit: Limit) -> egui::DragValue<'_> {
     egui::DragValue::new(value)
         .range(limit.range())
@@ -299,16 +291,19 @@ mod tests {
     #[test]
     fn limits_check_and_name_the_range() {
         let l = Limit::new("scale", 0.001, 1000.0);
-        assert_eq!(l.parse("2"), Ok(2.0));
-        assert_eq!(l.parse("0.001"), Ok(0.001));
+        assert_eq!(l.check(2.0), Ok(2.0));
+        assert_eq!(l.check(0.001), Ok(0.001));
         let e = l
-            .parse("-5")
+            .check(-5.0)
             .map_or_else(|e| e.to_string(), |v| v.to_string());
         assert_eq!(e, "scale -5 is outside 0.001 to 1000");
-        assert!(l.parse("1e30").is_err());
-        assert!(l.parse("NaN").is_err());
+        assert!(l.check(1e30).is_err());
+        assert!(l.check(f32::NAN).is_err());
         assert_eq!(l.clamp(1e30), 1000.0);
         assert_eq!(parser(l, "inf"), None);
         assert_eq!(parser(l, "3"), Some(3.0));
+        assert_eq!(parser(l, "1e30"), Some(1000.0));
+        assert_eq!(parser(l, "-5"), Some(f64::from(0.001_f32)));
+        assert_eq!(parser(l, "NaN"), None);
     }
 }
