@@ -115,7 +115,9 @@ test("input: typed values are refused when not finite and held inside the field'
   await typeInto(page, "drift:axis-0", "inf");
   let h = await hook(page);
   assert(h.state.axisX === 1, `inf typed into the axis: ${h.state.axisX}`);
-  await typeInto(page, "drift:axis-0", "1e30");
+  // egui parses the text at every keystroke: "5", "5e", "5e3", "5e30"; 5e3 and 5e30 are
+  // outside the limit and move to it (a refusal would leave 5).
+  await typeInto(page, "drift:axis-0", "5e30");
   h = await waitHook(page, (x) => x.state.axisX === 1000, { what: "axis x held at its limit 1000" });
   const hash = await settledHash(page, "#drift");
   assert(hash.includes("axis=1000,2,3"), hash);
