@@ -159,7 +159,11 @@ impl DriftView {
     fn restart(&mut self) {
         self.params.mantissa_bits = self.exaggerate.then_some(self.bits);
         self.params.quantize_grid = (-(self.grid_log2 as f32)).exp2();
-        self.params.angle_per_frame = self.deg.to_radians();
+        // The radians follow the degrees only when these were changed: no f32 in degrees
+        // converts back to the seed's 0.02 rad exactly, and the default run is the seed's.
+        if self.deg != self.params.angle_per_frame.to_degrees() {
+            self.params.angle_per_frame = self.deg.to_radians();
+        }
         // A refusal keeps the last accepted simulator: its results stay on screen, greyed.
         match Simulator::new(self.params) {
             Ok(sim) => {
@@ -418,6 +422,23 @@ mod tests {
         assert_eq!(back.raw("bits"), Some("8"));
         assert_eq!(back.raw("scale"), Some("2"));
         assert_eq!(back.raw("deg"), Some("0.5"));
+    }
+
+    /// The default run turns by the seed's 0.02 rad exactly, fresh or reloaded from its own
+    /// link (whose `deg=` is the nearest f32 in degrees, which does not convert back to it).
+    #[test]
+    fn the_default_run_is_the_seeds_and_its_link_keeps_it() {
+        let seed = Params::default().angle_per_frame;
+        let v = DriftView::default();
+        assert_eq!(v.params.angle_per_frame.to_bits(), seed.to_bits());
+        let mut again = DriftView::default();
+        again.apply(&v.params());
+        assert_eq!(again.params.angle_per_frame.to_bits(), seed.to_bits());
+        // A changed turn does follow the degrees.
+        let mut p = HashParams::default();
+        p.push("deg", "0.5");
+        again.apply(&p);
+        assert_eq!(again.params.angle_per_frame, 0.5_f32.to_radians());
     }
 
     /// The links: each value ends inside its widget's limits, and the link written
