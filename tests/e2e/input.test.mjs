@@ -63,6 +63,9 @@ async function freshLoad(page, url, hash) {
 }
 
 test("input: hostile links land inside the widgets' limits and write links that reload the same", async ({ page, url }) => {
+  // 30 fresh loads: a smaller canvas (still the wide layout) halves the software-rendered
+  // frames' cost, and the state does not depend on it.
+  await page.setViewportSize({ width: 960, height: 600 });
   for (const [hash, inside] of HOSTILE) {
     const first = await freshLoad(page, url, hash);
     assert(inside(first.full), `${hash}: state outside the limits: ${JSON.stringify(first.full)}`);
