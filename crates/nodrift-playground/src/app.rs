@@ -53,6 +53,8 @@ pub struct PlaygroundApp {
     last_hash: String,
     hash_written_at: f64,
     widgets: Widgets,
+    /// On a narrow window: whether the views' controls are shown (under the view).
+    controls_open: bool,
 }
 
 impl PlaygroundApp {
@@ -81,9 +83,8 @@ impl PlaygroundApp {
         };
         crate::fonts::install(&cc.egui_ctx);
         cc.egui_ctx.set_theme(egui::Theme::Dark);
-        cc.egui_ctx.style_mut_of(egui::Theme::Dark, |style| {
-            style.visuals.panel_fill = egui::Color32::from_rgb(16, 18, 22);
-        });
+        cc.egui_ctx
+            .style_mut_of(egui::Theme::Dark, crate::style::apply);
         let mut app = Self {
             views: views::all(),
             current: 0,
@@ -93,6 +94,7 @@ impl PlaygroundApp {
             last_hash: String::new(),
             hash_written_at: 0.0,
             widgets: Widgets::default(),
+            controls_open: true,
         };
         app.apply_hash(initial_hash);
         app.last_hash = initial_hash.to_owned();
@@ -146,29 +148,93 @@ impl PlaygroundApp {
         }
     }
 
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            ui.heading(egui::RichText::new("nodrift").strong().color(egui::Color32::from_rgb(255, 190, 90)));
-            ui.label(egui::RichText::new("playground").weak());
-            ui.separator();
+    /// The title, the links, the tabs and the frame-time readout, wrapped onto more rows when
+    /// the window is narrow, so that no tab is ever under another widget or off screen.
+    fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        // Touch targets on a narrow screen: 32 px high (WCAG asks for at least 24).
+        let min = egui::vec2(0.0, if narrow { 32.0 } else { 0.0 });
+        ui.horizontal_wrapped(|ui| {
+            let r = ui.heading(egui::RichText::new("nodrift").strong().color(crate::views::common::TITLE));
+            self.widgets.mark("top:title", r.rect);
+            if !narrow {
+                ui.label(egui::RichText::new("playground").weak());
+            }
+            // Hyperlinks work on the web without eframe's `links` feature (that one is the
+            // native browser launcher); a new tab keeps the playground's state.
+            let repo = env!("CARGO_PKG_REPOSITORY");
+            let r = ui
+                .add(egui::Hyperlink::from_label_and_url("README", format!("{repo}#readme")).open_in_new_tab(true))
+                .on_hover_text("What nodrift is, its JavaScript and Rust API, and the measurements behind this playground.");
+            self.widgets.mark("top:readme", r.rect);
+            let r = ui
+                .add(egui::Hyperlink::from_label_and_url("npm package", "https://www.npmjs.com/package/nodrift").open_in_new_tab(true))
+                .on_hover_text("The library as an npm package: the same core, compiled to WebAssembly, for JavaScript.");
+            self.widgets.mark("top:npm", r.rect);
+            if narrow {
+                let r = ui
+                    .add(egui::Button::selectable(self.controls_open, "Controls").min_size(min))
+                    .on_hover_text("Show or hide this view's controls (under the view on a narrow screen).");
+                self.widgets.mark("top:controls", r.rect);
+                if r.clicked() {
+                    self.controls_open = !self.controls_open;
+                }
+                ui.end_row();
+            } else {
+                ui.separator();
+            }
             for (i, view) in self.views.iter().enumerate() {
                 let label = format!("{} {}", i + 1, view.title());
-                let r = ui.selectable_label(self.current == i, label);
+                let r = ui.add(egui::Button::selectable(self.current == i, label).min_size(min));
                 self.widgets.mark(&format!("tab:{}", view.key()), r.rect);
                 if r.clicked() {
                     self.current = i;
                 }
             }
-            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                let fps = if self.stats.interval_ms > 0.0 { 1000.0 / self.stats.interval_ms } else { 0.0 };
-                let text = format!(
-                    "{} · frame {:.1} ms CPU · {:.1} ms interval ({fps:.0} fps)",
-                    self.backend, self.stats.cpu_ms, self.stats.interval_ms
-                );
-                ui.label(egui::RichText::new(text).small().monospace())
-                    .on_hover_text("CPU: time eframe spent on the last frames (UI, tessellation, GPU submit). Interval: time between frames, smoothed; the worst of the last 120 is in the test hook.");
-            });
+            self.readout(ui, narrow);
         });
+    }
+
+    /// The backend and frame times: at the right end of the tabs' row when it fits there,
+    /// else on a row of its own.
+    fn readout(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        let fps = if self.stats.interval_ms > 0.0 {
+            1000.0 / self.stats.interval_ms
+        } else {
+            0.0
+        };
+        let text = if narrow {
+            format!("{} · {fps:.0} fps", self.backend)
+        } else {
+            format!(
+                "{} · frame {:.1} ms CPU · {:.1} ms interval ({fps:.0} fps)",
+                self.backend, self.stats.cpu_ms, self.stats.interval_ms
+            )
+        };
+        let text = egui::RichText::new(text).small().weak();
+        let width = egui::WidgetText::from(text.clone())
+            .into_galley(
+                ui,
+                Some(egui::TextWrapMode::Extend),
+                f32::INFINITY,
+                egui::TextStyle::Small,
+            )
+            .size()
+            .x;
+        let hover = "CPU: time eframe spent on the last frames (UI, tessellation, GPU submit). Interval: time between frames, smoothed; the worst of the last 120 is in the test hook.";
+        let spacing = ui.spacing().item_spacing.x;
+        let r = if ui.available_width() >= width + 2.0 * spacing {
+            let height = ui.spacing().interact_size.y;
+            ui.allocate_ui_with_layout(
+                egui::vec2(ui.available_width(), height),
+                egui::Layout::right_to_left(egui::Align::Center),
+                |ui| ui.label(text).on_hover_text(hover),
+            )
+            .inner
+        } else {
+            ui.end_row();
+            ui.label(text).on_hover_text(hover)
+        };
+        self.widgets.mark("top:stats", r.rect);
     }
 
     /// Keys 1, 2, 3, ... pick the view at that place in the tab bar.
@@ -221,9 +287,10 @@ impl eframe::App for PlaygroundApp {
         self.sync_hash(&ctx);
         self.shortcuts(&ctx);
 
+        let narrow = ctx.content_rect().width() < views::layout::NARROW;
         egui::Panel::top("tabs").show(ui, |ui| {
             ui.add_space(4.0);
-            self.top_bar(ui);
+            self.top_bar(ui, narrow);
             ui.add_space(2.0);
         });
         egui::CentralPanel::default_margins().show(ui, |ui| {
@@ -243,6 +310,8 @@ impl eframe::App for PlaygroundApp {
                 widgets: &mut self.widgets,
                 dt,
                 now_ms: crate::platform::now_ms,
+                narrow,
+                controls_open: self.controls_open,
             };
             if self.views[self.current].ui(ui, &mut cx) {
                 ctx.request_repaint();

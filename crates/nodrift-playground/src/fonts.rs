@@ -42,9 +42,11 @@ mod tests {
         let sources = [
             include_str!("app.rs"),
             include_str!("route.rs"),
+            include_str!("style.rs"),
             include_str!("view3d.rs"),
             include_str!("views/mod.rs"),
             include_str!("views/common.rs"),
+            include_str!("views/layout.rs"),
             include_str!("views/conversions.rs"),
             include_str!("views/drift/mod.rs"),
             include_str!("views/drift/controls.rs"),

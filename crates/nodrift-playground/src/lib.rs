@@ -35,6 +35,7 @@
 mod fonts;
 mod route;
 mod scene;
+mod style;
 mod view3d;
 mod views;
 

@@ -4,7 +4,8 @@ use nodrift::glam::Vec3;
 
 use crate::scene::Camera;
 
-/// An orbit camera around a target, Z up. Drag to orbit, scroll to zoom.
+/// An orbit camera around a target, Z up. Drag to orbit (a mouse or one finger: eframe turns
+/// the first touch into the pointer), scroll or pinch to zoom.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Orbit {
     /// Angle around Z, radians.
@@ -37,9 +38,11 @@ impl Orbit {
             self.pitch = (self.pitch + d.y * 0.01).clamp(-1.45, 1.45);
         }
         if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                self.distance = (self.distance * (-scroll * 0.002).exp()).clamp(0.5, 100.0);
+            // The wheel, and on a touch screen two fingers pinching (egui's zoom delta).
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            if scroll != 0.0 || zoom != 1.0 {
+                let d = self.distance * (-scroll * 0.002).exp() / zoom.max(0.01);
+                self.distance = d.clamp(0.5, 100.0);
             }
         }
     }
@@ -72,13 +75,38 @@ pub(crate) fn viewport(ui: &mut egui::Ui, size: egui::Vec2) -> (egui::Rect, egui
 
 /// A caption drawn in the top-left corner of a viewport.
 pub(crate) fn caption(ui: &egui::Ui, rect: egui::Rect, text: &str, color: egui::Color32) {
-    ui.painter().text(
-        rect.left_top() + egui::vec2(8.0, 6.0),
+    overlay(
+        ui,
+        rect,
         egui::Align2::LEFT_TOP,
         text,
         egui::FontId::proportional(14.0),
         color,
     );
+}
+
+/// Text in a corner of a viewport (`corner`: which one), wrapped to the viewport's width, on a
+/// dark box: legible over whatever the scene draws there (the white plane included).
+/// Returns the box.
+pub(crate) fn overlay(
+    ui: &egui::Ui,
+    rect: egui::Rect,
+    corner: egui::Align2,
+    text: impl Into<String>,
+    font: egui::FontId,
+    color: egui::Color32,
+) -> egui::Rect {
+    let pad = egui::vec2(5.0, 3.0);
+    let margin = egui::vec2(6.0, 5.0);
+    let wrap = (rect.width() - 2.0 * (pad.x + margin.x)).max(40.0);
+    let galley = ui.painter().layout(text.into(), font, color, wrap);
+    let size = galley.size() + 2.0 * pad;
+    let inner = rect.shrink2(margin);
+    let boxed = corner.align_size_within_rect(size, inner);
+    let painter = ui.painter().with_clip_rect(rect);
+    painter.rect_filled(boxed, 4.0, crate::style::OVERLAY_BOX);
+    painter.galley(boxed.min + pad, galley, color);
+    boxed
 }
 
 /// Linear colour helpers for the scene.

@@ -23,8 +23,7 @@ pub const DEPTH_BITS: u8 = 24;
 /// Paints `scene` into `rect` of `ui` (a background fill now, the GPU work in the callback).
 /// The shell hands this to the views as their [`crate::views::ScenePainter`].
 pub(crate) fn paint_scene(ui: &egui::Ui, rect: egui::Rect, scene: Scene) {
-    ui.painter()
-        .rect_filled(rect, 6.0, egui::Color32::from_rgb(24, 27, 33));
+    ui.painter().rect_filled(rect, 6.0, crate::style::VIEWPORT);
     let aspect = rect.width() / rect.height().max(1.0);
     let callback = SceneCallback {
         view_proj: scene.camera.view_proj(aspect),

@@ -38,6 +38,61 @@ pub(crate) fn sci(v: f64) -> String {
     }
 }
 
+/// `s` without the minus of a number that printed as zero: "-0.00" is "0.00", "-0" is "0".
+#[must_use]
+pub(crate) fn no_negative_zero(s: String) -> String {
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_owned(),
+        _ => s,
+    }
+}
+
+/// `v` with `decimals` decimals and a sign, except for a zero ("+1.50", "-0.25", "0.00").
+#[must_use]
+pub(crate) fn signed(v: f64, decimals: usize) -> String {
+    let s = no_negative_zero(format!("{v:.decimals$}"));
+    if s.starts_with('-') || s.chars().all(|c| c == '0' || c == '.') {
+        s
+    } else {
+        format!("+{s}")
+    }
+}
+
+/// The playground's name in the top bar.
+pub(crate) const TITLE: egui::Color32 = egui::Color32::from_rgb(255, 190, 90);
+
+/// Gimbal lock warnings.
+pub(crate) const LOCK: egui::Color32 = egui::Color32::from_rgb(255, 170, 80);
+
+/// The gimbal lock banner's background.
+pub(crate) const LOCK_BANNER: egui::Color32 = egui::Color32::from_rgb(70, 30, 20);
+
+/// The colours the views write text in, other than the style's and `style::{NOTE, ERROR}`
+/// (`style.rs` tests their contrast).
+#[cfg(test)]
+pub(crate) const TEXT_ACCENTS: [(&str, egui::Color32); 12] = {
+    use super::drift::strategy_color;
+    use super::interp::Method;
+    use nodrift::drift::Strategy;
+    [
+        ("naive", strategy_color(Strategy::Naive)),
+        (
+            "set_rotation_and_scale",
+            strategy_color(Strategy::RotationAndScale),
+        ),
+        ("quantized", strategy_color(Strategy::QuantizedScale)),
+        ("Gram-Schmidt", strategy_color(Strategy::GramSchmidt)),
+        ("Trs", strategy_color(Strategy::Trs)),
+        ("Euler lerp", Method::EulerLerp.color()),
+        ("slerp", Method::Slerp.color()),
+        ("nlerp", Method::Nlerp.color()),
+        ("squad", Method::Squad.color()),
+        ("lock", LOCK),
+        ("plain f32", super::worlds::PLAIN),
+        ("anchored", super::worlds::ANCHORED),
+    ]
+};
+
 /// A combo box of the 24 Euler orders.
 pub(crate) fn order_picker(
     ui: &mut egui::Ui,

@@ -9,7 +9,10 @@ use crate::route::{self, Params};
 use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{Orbit, caption, colors, viewport};
 use crate::views::common::{deg, header_row, order_picker, rad, rot4, sci};
-use crate::views::{View, ViewContext};
+use crate::views::{View, ViewContext, layout};
+
+/// What the view is about (`layout::Frame::about`).
+const ABOUT: &str = "One rotation, four ways to write it: a quaternion [x, y, z, w], an axis and an angle, three Euler angles in one of 24 orders, a 3x3 rotation matrix. Type or paste one on the left; nodrift computes the others, draws the rotation (the plane, and its axis in amber), and converts back to show each round trip's error. The equations are the source note's, with its typos corrected.";
 
 /// Which representation the user types.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -189,7 +192,11 @@ impl ConversionsView {
         ui.add_space(6.0);
         ui.horizontal_wrapped(|ui| {
             for m in Input::ALL {
-                let r = ui.selectable_label(self.mode == m, m.title());
+                let r = ui
+                    .selectable_label(self.mode == m, m.title())
+                    .on_hover_text(
+                        "Type the rotation in this form; the others are computed from it.",
+                    );
                 cx.widgets.mark(&format!("conv:mode-{}", m.key()), r.rect);
                 if r.clicked() && self.mode != m {
                     // The new input starts from the same rotation.
@@ -318,7 +325,8 @@ impl ConversionsView {
     }
 
     fn equations(&self, ui: &mut egui::Ui) {
-        ui.label(egui::RichText::new("The seed's equations, corrected").strong());
+        ui.label(egui::RichText::new("The source note's equations, corrected").strong())
+            .on_hover_text("The note nodrift started from gives the quaternion formulas as Eq. 4-6 and Table 1; two of them have typos, fixed here.");
         let mono = |ui: &mut egui::Ui, s: &str| {
             ui.label(egui::RichText::new(s).monospace().size(12.0));
         };
@@ -333,13 +341,13 @@ impl ConversionsView {
             "Eq. 6   row vectors, v' = v M:\n | 1-2y²-2z²   2xy+2wz    2xz-2wy  |\n | 2xy-2wz    1-2x²-2z²   2yz+2wx  |\n | 2xz+2wy    2yz-2wx    1-2x²-2y² |",
         );
         ui.label(
-            egui::RichText::new("The seed prints entry (0,1) as 2yz + 2wx and entry (1,2) as 2yz - 2wx: typos. nodrift::quat::to_mat3 returns the transpose of this, for column vectors (M v), shown on the right.")
+            egui::RichText::new("The note prints entry (0,1) as 2yz + 2wx and entry (1,2) as 2yz - 2wx: typos. nodrift::quat::to_mat3 returns the transpose of this, for column vectors (M v), shown with the results.")
                 .small()
-                .color(egui::Color32::from_rgb(255, 200, 110)),
+                .color(crate::style::NOTE),
         );
         mono(ui, "Table 1  q q' = [w w' - v·v',  v×v' + w v' + w' v]");
-        ui.label(egui::RichText::new("The seed prints the vector part as v×v' + ww' + w'v: the first w multiplies v', not w'.").small().color(egui::Color32::from_rgb(255, 200, 110)));
-        ui.label(egui::RichText::new("The seed writes quaternions [w, x, y, z]; nodrift arrays are [x, y, z, w] (glam, three.js, gl-matrix).").small().weak());
+        ui.label(egui::RichText::new("The note prints the vector part as v×v' + ww' + w'v: the first w multiplies v', not w'.").small().color(crate::style::NOTE));
+        ui.label(egui::RichText::new("The note writes quaternions [w, x, y, z]; nodrift arrays are [x, y, z, w] (glam, three.js, gl-matrix).").small().weak());
     }
 
     fn output_ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
@@ -350,7 +358,9 @@ impl ConversionsView {
                 return;
             }
         };
-        ui.columns(2, |cols| {
+        // Side by side, or on a narrow screen one column: the view, then the readouts.
+        let columns = layout::columns(ui.available_width(), 2, 300.0).0;
+        ui.columns(columns, |cols| {
             let ui = &mut cols[0];
             let size = egui::vec2(ui.available_width(), (ui.available_width() * 0.8).min(420.0));
             let (rect, response) = viewport(ui, size);
@@ -370,7 +380,7 @@ impl ConversionsView {
             }
             caption(ui, rect, "the rotation (amber: its axis)", egui::Color32::from_gray(220));
 
-            let ui = &mut cols[1];
+            let ui = &mut cols[cols.len() - 1];
             ui.label(egui::RichText::new("Quaternion [x, y, z, w]").strong());
             ui.monospace(format!("[{:+.6}, {:+.6}, {:+.6}, {:+.6}]", q.x, q.y, q.z, q.w));
             ui.add_space(4.0);
@@ -594,14 +604,19 @@ impl View for ConversionsView {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) -> bool {
-        egui::Panel::left("conv_input")
-            .default_size(360.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui, cx));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.output_ui(ui, cx));
-        });
+        let frame = layout::Frame {
+            id: "conv",
+            width: 360.0,
+            about: ABOUT,
+        };
+        layout::show(
+            ui,
+            cx,
+            self,
+            &frame,
+            |v, ui, cx| v.input_ui(ui, cx),
+            |v, ui, cx| v.output_ui(ui, cx),
+        );
         false
     }
 }

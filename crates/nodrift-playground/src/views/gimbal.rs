@@ -10,9 +10,12 @@ use nodrift::glam::{Mat4, Quat, Vec3};
 
 use crate::route::{self, Params};
 use crate::scene::{Scene, Shading, StaticMesh};
-use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::common::{deg, order_picker, rad, rot4, rotate};
-use crate::views::{View, ViewContext};
+use crate::view3d::{Orbit, caption, colors, overlay, viewport};
+use crate::views::common::{LOCK, LOCK_BANNER, deg, order_picker, rad, rot4, rotate};
+use crate::views::{View, ViewContext, layout};
+
+/// What the view is about (`layout::Frame::about`).
+const ABOUT: &str = "Left: a gimbal, three nested rings turned by three Euler angles a, b and c in the chosen order; each ring carries the ones inside it, and the plane rides in the innermost. When the middle angle b reaches its singular value (90° for orders like ZYX, 0° or 180° for orders like ZXZ), the outer and inner rings turn about the same line: a and c then do the same thing, and one direction of turning, the red arrow, cannot be reached by small changes of the angles. That is gimbal lock. Right: the same plane driven by a quaternion; drag it to turn it (an arcball). A quaternion has no such point.";
 
 /// The Gimbal view.
 pub(crate) struct GimbalView {
@@ -125,7 +128,8 @@ impl GimbalView {
         let mut changed = false;
         ui.horizontal(|ui| {
             ui.label("order");
-            let r = order_picker(ui, "gimbal_order", &mut self.order);
+            let r = order_picker(ui, "gimbal_order", &mut self.order)
+                .on_hover_text("Which axes the three angles turn about, in which order. Intrinsic: each turn about the body's axes as turned so far; extrinsic: about the fixed world axes.");
             cx.widgets.mark("gimbal:order", r.rect);
             changed |= r.changed();
             ui.label(
@@ -150,18 +154,26 @@ impl GimbalView {
             } else {
                 -180.0..=180.0
             };
+            // No step: a typed 89.9 (just off lock) stays 89.9.
             let r = ui.add(
                 egui::Slider::new(&mut self.angles[i], range)
-                    .step_by(0.5)
                     .suffix("°")
+                    .max_decimals(3)
                     .text(format!("{} about {}", angle_letter(i), axis.letter())),
-            );
+            )
+            .on_hover_text(match i {
+                0 => "The first angle of the order: it turns about the order's first axis (the outer ring for an intrinsic order). Click the number to type one.",
+                1 => "The middle angle: at its singular value the outer and inner rings line up (gimbal lock). Click the number to type one, e.g. 89.9 for just off lock.",
+                _ => "The last angle of the order: it turns about the order's last axis. Click the number to type one.",
+            });
             cx.widgets
                 .mark(&format!("gimbal:slider-{}", angle_letter(i)), r.rect);
             changed |= r.changed();
         }
         ui.horizontal(|ui| {
-            let r = ui.button(format!("b = {hi:.0}° (lock)"));
+            let r = ui
+                .button(format!("b = {hi:.0}° (lock)"))
+                .on_hover_text("Set the middle angle to its singular value: gimbal lock.");
             cx.widgets.mark("gimbal:lock", r.rect);
             if r.clicked() {
                 self.angles[1] = hi;
@@ -173,75 +185,22 @@ impl GimbalView {
                 self.animate = false;
                 changed = true;
             }
-            let r = ui.toggle_value(&mut self.animate, "animate b");
+            let r = ui
+                .toggle_value(&mut self.animate, "animate b")
+                .on_hover_text("Move b to lock and back, over and over.");
             cx.widgets.mark("gimbal:animate", r.rect);
         });
         if changed && self.follow {
             self.ball = self.q();
         }
 
-        ui.separator();
-        let q = self.q();
-        let dist = euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN);
-        let locked = euler::is_gimbal_locked(self.order, q);
-        let rs = rings(self.order, self.angles.map(rad));
-        // atan2 of cross and dot: acos of the dot reads the last 0.02 degrees before lock as 0.
-        let outer_inner =
-            nodrift::quat::vector_angle(rs[0].axis_world, rs[2].axis_world).unwrap_or(f32::NAN);
-        let outer_inner = deg(outer_inner.min(core::f32::consts::PI - outer_inner));
-        ui.label(format!(
-            "distance from lock (middle angle): {:.3}°",
-            deg(dist)
-        ));
-        ui.label(format!(
-            "angle between ring 1 and ring 3 axes: {outer_inner:.3}°"
-        ));
-        if locked {
-            egui::Frame::group(ui.style()).fill(egui::Color32::from_rgb(70, 30, 20)).show(ui, |ui| {
-                ui.colored_label(egui::Color32::from_rgb(255, 170, 80), egui::RichText::new("GIMBAL LOCK").strong());
-                let (o, i) = (&rs[0], &rs[2]);
-                // Same direction: turning either ring by +x turns the plane alike, so only the
-                // sum counts; opposite: only the difference.
-                let combo = if o.axis_world.dot(i.axis_world) > 0.0 { "a + c" } else { "a - c" };
-                ui.label(format!(
-                    "Ring 1 ({}, angle {}) and ring 3 ({}, angle {}) now turn about the same line. Moving {} or {} does the same thing; only {combo} matters. Three sliders, two degrees of freedom.",
-                    o.axis.letter(),
-                    angle_letter(o.angle),
-                    i.axis.letter(),
-                    angle_letter(i.angle),
-                    angle_letter(o.angle),
-                    angle_letter(i.angle),
-                ));
-                ui.label("The red arrow is the turn no small slider move can make from here: it needs a large jump of all three angles.");
-                ui.label(
-                    egui::RichText::new(format!(
-                        "nodrift::euler::is_gimbal_locked = true (middle angle within {} rad of {:.0}° or {:.0}°).",
-                        euler::GIMBAL_LOCK_THRESHOLD,
-                        lo,
-                        hi
-                    ))
-                    .small(),
-                );
-            });
-        } else if deg(dist) < 15.0 {
-            ui.colored_label(
-                egui::Color32::from_rgb(255, 200, 110),
-                "Near lock: rings 1 and 3 are almost parallel. Turning about the red direction now takes big, fast changes of a and c.",
-            );
-        } else {
-            ui.label(
-                egui::RichText::new(format!(
-                    "Move b to {hi:.0}° (or press the button) to line up rings 1 and 3."
-                ))
-                .weak(),
-            );
-        }
-
+        self.distances(ui);
         ui.separator();
         ui.label(egui::RichText::new("Quaternion (right view)").strong());
-        ui.label("Drag the right view to turn the plane with an arcball: each drag composes a small rotation onto a quaternion. Every orientation is reachable in every direction; there is no singular point.");
+        ui.label("Drag the quaternion view to turn the plane with an arcball: each drag composes a small rotation onto a quaternion. Every orientation is reachable in every direction; there is no singular point.");
         changed = ui
             .checkbox(&mut self.follow, "follow the sliders")
+            .on_hover_text("Set the quaternion from the three angles whenever they change; a drag on the quaternion view turns this off.")
             .changed();
         if changed && self.follow {
             self.ball = self.q();
@@ -269,10 +228,16 @@ impl GimbalView {
             egui::RichText::new("(its Euler readout: near lock a and c jump as you drag; the quaternion moves smoothly)").small().weak(),
         );
         ui.horizontal(|ui| {
-            if ui.button("sliders to quaternion").clicked() {
+            if ui
+                .button("sliders to quaternion")
+                .on_hover_text("Set the quaternion to the rotation of the three angles.")
+                .clicked()
+            {
                 self.ball = self.q();
             }
-            let r = ui.button("quaternion to sliders");
+            let r = ui
+                .button("quaternion to sliders")
+                .on_hover_text("Set the angles from the quaternion (nodrift::euler::to_euler): near lock, a and c can jump far for a small turn.");
             if r.clicked()
                 && let Ok(e) = euler::to_euler(self.order, self.ball)
             {
@@ -280,18 +245,94 @@ impl GimbalView {
                 self.follow = false;
             }
         });
+        self.status(ui);
+    }
+
+    /// The distances from lock (a fixed number of lines).
+    fn distances(&self, ui: &mut egui::Ui) {
+        ui.separator();
+        let q = self.q();
+        let dist = euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN);
+        let rs = rings(self.order, self.angles.map(rad));
+        // atan2 of cross and dot: acos of the dot reads the last 0.02 degrees before lock as 0.
+        let outer_inner =
+            nodrift::quat::vector_angle(rs[0].axis_world, rs[2].axis_world).unwrap_or(f32::NAN);
+        let outer_inner = deg(outer_inner.min(core::f32::consts::PI - outer_inner));
+        ui.label(format!(
+            "distance from lock (middle angle): {:.3}°",
+            deg(dist)
+        ));
+        ui.label(format!(
+            "angle between ring 1 and ring 3 axes: {outer_inner:.3}°"
+        ));
+    }
+
+    /// Whether it is locked, and what that means. Last in the panel: its height changes with
+    /// the state, and nothing under it should move.
+    fn status(&self, ui: &mut egui::Ui) {
+        ui.separator();
+        let q = self.q();
+        let dist = euler::gimbal_lock_distance(self.order, q).unwrap_or(f32::NAN);
+        let locked = euler::is_gimbal_locked(self.order, q);
+        let rs = rings(self.order, self.angles.map(rad));
+        let [lo, hi] = self.order.singular_middle_angles().map(deg);
+        if locked {
+            egui::Frame::group(ui.style()).fill(LOCK_BANNER).show(ui, |ui| {
+                ui.colored_label(LOCK, egui::RichText::new("GIMBAL LOCK").strong());
+                let (o, i) = (&rs[0], &rs[2]);
+                // Same direction: turning either ring by +x turns the plane alike, so only the
+                // sum counts; opposite: only the difference.
+                let combo = if o.axis_world.dot(i.axis_world) > 0.0 { "a + c" } else { "a - c" };
+                ui.label(format!(
+                    "Ring 1 ({}, angle {}) and ring 3 ({}, angle {}) now turn about the same line. Moving {} or {} does the same thing; only {combo} matters. Three sliders, two degrees of freedom.",
+                    o.axis.letter(),
+                    angle_letter(o.angle),
+                    i.axis.letter(),
+                    angle_letter(i.angle),
+                    angle_letter(o.angle),
+                    angle_letter(i.angle),
+                ));
+                ui.label("The red arrow is the turn no small slider move can make from here: it needs a large jump of all three angles.");
+                ui.label(
+                    egui::RichText::new(format!(
+                        "nodrift::euler::is_gimbal_locked = true (middle angle within {} rad of {:.0}° or {:.0}°).",
+                        euler::GIMBAL_LOCK_THRESHOLD,
+                        lo,
+                        hi
+                    ))
+                    .small(),
+                );
+            });
+        } else if deg(dist) < 15.0 {
+            ui.colored_label(
+                crate::style::NOTE,
+                "Near lock: rings 1 and 3 are almost parallel. Turning about the red direction now takes big, fast changes of a and c.",
+            );
+        } else {
+            ui.label(
+                egui::RichText::new(format!(
+                    "Move b to {hi:.0}° (or press the button) to line up rings 1 and 3."
+                ))
+                .weak(),
+            );
+        }
     }
 
     fn scenes(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
-        let w = (ui.available_width() - 12.0) / 2.0;
-        let h = (ui.available_height() - 8.0).clamp(240.0, 900.0);
+        let (dir, w, stacked) = layout::pair(ui, 300.0);
+        let h = if stacked {
+            w.min(480.0)
+        } else {
+            (ui.available_height() - 8.0).clamp(240.0, 900.0)
+        };
         let q = self.q();
         let locked = euler::is_gimbal_locked(self.order, q);
         let dist = deg(euler::gimbal_lock_distance(self.order, q).unwrap_or(90.0));
         let near = (1.0 - dist / 15.0).clamp(0.0, 1.0);
         let time = ui.input(|i| i.time) as f32;
-        ui.horizontal(|ui| {
-            // Left: the gimbal.
+        ui.with_layout(dir, |ui| {
+            ui.spacing_mut().item_spacing = egui::vec2(layout::GAP, layout::GAP);
+            // Left (or top): the gimbal.
             let (rect, response) = viewport(ui, egui::vec2(w, h));
             cx.widgets.mark("gimbal:view", rect);
             self.orbit.interact(ui, &response);
@@ -300,10 +341,12 @@ impl GimbalView {
                 scene.axes(0.6);
                 let rs = rings(self.order, self.angles.map(rad));
                 let radii = [1.75, 1.5, 1.25];
+                // Locked: the aligned rings pulse in amber (brighter and darker); the arrow
+                // stays a steady red, so "the red arrow" is always the arrow.
                 let pulse = if locked {
-                    0.75 + 0.25 * (time * 6.0).sin()
+                    0.5 + 0.5 * (time * 6.0).sin()
                 } else {
-                    1.0
+                    0.0
                 };
                 for (k, ring) in rs.iter().enumerate() {
                     let align = nodrift::interp::from_rotation_arc(Vec3::Z, ring.axis.unit())
@@ -314,7 +357,7 @@ impl GimbalView {
                     if k != 1 {
                         color = mix(color, colors::AMBER, near);
                         if locked {
-                            color = mix(colors::AMBER, colors::RED, pulse);
+                            color = mix(colors::AMBER, [0.55, 0.35, 0.05, 1.0], pulse);
                         }
                     }
                     scene.mesh(StaticMesh::Ring, model, color, Shading::Lit);
@@ -333,13 +376,8 @@ impl GimbalView {
                     let lost = rs[0].axis_world.cross(rs[1].axis_world).normalize_or_zero();
                     // Long and thick enough to stick out of the plane and the rings.
                     let len = 2.0 * near.max(0.3);
-                    let c = mix(
-                        colors::AMBER,
-                        colors::RED,
-                        if locked { pulse } else { near },
-                    );
-                    scene.arrow(Vec3::ZERO, lost * len, 0.05, c);
-                    scene.arrow(Vec3::ZERO, -lost * len, 0.05, c);
+                    scene.arrow(Vec3::ZERO, lost * len, 0.05, colors::RED);
+                    scene.arrow(Vec3::ZERO, -lost * len, 0.05, colors::RED);
                 }
                 paint(ui, rect, scene);
             }
@@ -350,16 +388,18 @@ impl GimbalView {
                 egui::Color32::from_gray(220),
             );
             if locked {
-                ui.painter().text(
-                    rect.center_top() + egui::vec2(0.0, 28.0),
-                    egui::Align2::CENTER_TOP,
+                // At the bottom, wrapped: never under the caption, never cut off.
+                overlay(
+                    ui,
+                    rect,
+                    egui::Align2::CENTER_BOTTOM,
                     "GIMBAL LOCK: rings 1 and 3 aligned",
                     egui::FontId::proportional(18.0),
-                    egui::Color32::from_rgb(255, 150, 70),
+                    LOCK,
                 );
             }
 
-            // Right: the quaternion arcball.
+            // Right (or under it): the quaternion arcball.
             let (rect, response) = viewport(ui, egui::vec2(w, h));
             cx.widgets.mark("gimbal:arcball", rect);
             let cam = self.orbit.camera();
@@ -445,6 +485,7 @@ impl View for GimbalView {
             ("ballY", f64::from(self.ball.y)),
             ("ballZ", f64::from(self.ball.z)),
             ("ballW", f64::from(self.ball.w)),
+            ("orbitYaw", f64::from(self.orbit.yaw)),
         ]
     }
 
@@ -490,12 +531,19 @@ impl View for GimbalView {
                 self.ball = self.q();
             }
         }
-        egui::Panel::left("gimbal_controls")
-            .default_size(330.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| self.scenes(ui, cx));
+        let frame = layout::Frame {
+            id: "gimbal",
+            width: 330.0,
+            about: ABOUT,
+        };
+        layout::show(
+            ui,
+            cx,
+            self,
+            &frame,
+            |v, ui, cx| v.controls(ui, cx),
+            |v, ui, cx| v.scenes(ui, cx),
+        );
         self.animate
     }
 }

@@ -13,9 +13,12 @@ use nodrift::glam::{Mat4, Quat, Vec3};
 use crate::route::{self, Params};
 use crate::scene::mesh::Mesh;
 use crate::scene::{Scene, Shading, StaticMesh};
-use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::common::{header_row, order_picker, rad, rgba, rot4, rotate};
-use crate::views::{View, ViewContext};
+use crate::view3d::{Orbit, caption, colors, overlay, viewport};
+use crate::views::common::{header_row, order_picker, rad, rgba, rot4, rotate, signed};
+use crate::views::{View, ViewContext, layout};
+
+/// What the view is about (`layout::Frame::about`).
+const ABOUT: &str = "The same keys (orientations, typed as Euler angles) played four ways, one view each. The plane's nose draws its path on the glass sphere: the view's own method as a tube, the others as faint lines, the keys as white dots. Euler lerp blends the three angles and takes a longer, bent path (the long way round when an angle wraps); slerp follows the great circle at constant speed; nlerp the same circle at a varying speed; squad bends smoothly through every key. The plot shows how fast each one turns, the table how far each travels against the shortest path.";
 
 /// How the keys are interpolated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,6 +36,24 @@ pub(crate) enum Method {
 impl Method {
     const ALL: [Self; 4] = [Self::EulerLerp, Self::Slerp, Self::Nlerp, Self::Squad];
 
+    /// What the method is, for its tooltip.
+    const fn help(self) -> &'static str {
+        match self {
+            Self::EulerLerp => {
+                "Interpolates each of the three Euler angles linearly, as a naive animation system does. The path depends on the order and bends; an angle going from 170° to -170° sweeps 340° the long way."
+            }
+            Self::Slerp => {
+                "Spherical linear interpolation of the quaternions: the shortest arc between two keys, at constant angular speed."
+            }
+            Self::Nlerp => {
+                "Normalized linear interpolation: blends the quaternions' four numbers and normalizes. The same shortest arc as slerp, cheaper, but faster in the middle than at the ends."
+            }
+            Self::Squad => {
+                "Spherical quadrangle interpolation (Shoemake): a spherical cubic through the keys, with tangents from the neighbouring keys, so the turn has no kink at a key. Slightly longer than slerp."
+            }
+        }
+    }
+
     const fn name(self) -> &'static str {
         match self {
             Self::EulerLerp => "Euler lerp",
@@ -42,7 +63,7 @@ impl Method {
         }
     }
 
-    fn color(self) -> egui::Color32 {
+    pub(crate) const fn color(self) -> egui::Color32 {
         match self {
             Self::EulerLerp => egui::Color32::from_rgb(240, 95, 85),
             Self::Slerp => egui::Color32::from_rgb(100, 210, 120),
@@ -158,12 +179,20 @@ impl InterpView {
         ui.label("The same keys, four ways. Euler lerp blends the three angles; slerp follows the great circle at constant speed; nlerp follows it at varying speed; squad bends smoothly through every key.");
         ui.add_space(6.0);
         ui.horizontal(|ui| {
-            let r = ui.button(if self.playing { "Pause" } else { "Play" });
+            // One width for both labels: the t slider next to it stays put.
+            let r = ui
+                .add(
+                    egui::Button::new(if self.playing { "Pause" } else { "Play" })
+                        .min_size(egui::vec2(56.0, 0.0)),
+                )
+                .on_hover_text("Play or pause (key: space).");
             cx.widgets.mark("interp:play", r.rect);
             if r.clicked() {
                 self.playing = !self.playing;
             }
-            let r = ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"));
+            let r = ui
+                .add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"))
+                .on_hover_text("How far along the keys: 0 is the first key, 1 the last (the keys are equally spaced in t).");
             cx.widgets.mark("interp:t", r.rect);
             if r.dragged() || r.changed() {
                 self.playing = false;
@@ -173,18 +202,21 @@ impl InterpView {
             egui::Slider::new(&mut self.seconds_per_pass, 1.0..=30.0)
                 .text("seconds per pass")
                 .logarithmic(true),
-        );
+        )
+        .on_hover_text("How long one play from the first key to the last takes.");
         ui.separator();
         ui.horizontal(|ui| {
             ui.label("keys as Euler angles, order");
-            let r = order_picker(ui, "interp_order", &mut self.order);
+            let r = order_picker(ui, "interp_order", &mut self.order)
+                .on_hover_text("The order the keys' angles are read in; Euler lerp interpolates the angles in this order, so its path changes with it. The other methods only see the keys' rotations.");
             cx.widgets.mark("interp:order", r.rect);
         });
         let axes = self.order.axes().map(|a| format!("{a:?}"));
         let mut remove = None;
         for (i, key) in self.keys.iter_mut().enumerate() {
             ui.horizontal(|ui| {
-                ui.label(format!("key {i}"));
+                ui.label(format!("key {i}"))
+                    .on_hover_text("A key orientation: three angles in the order above, about its first, second and third axis. Drag a number or click it to type.");
                 for c in 0..3 {
                     ui.add(
                         egui::DragValue::new(&mut key[c])
@@ -218,15 +250,29 @@ impl InterpView {
                     ..Self::default()
                 };
             }
-            let r = ui.button("the long way round");
+            let r = ui.button("the long way round").on_hover_text(
+                "Yaw 170° to -170°: 20° apart, but lerping the angle sweeps 340° the other way.",
+            );
             cx.widgets.mark("interp:preset-long", r.rect);
             if r.clicked() {
                 self.keys = vec![[170.0, 10.0, 0.0], [-170.0, 10.0, 0.0]];
             }
-            if ui.button("near gimbal lock").clicked() {
+            if ui
+                .button("near gimbal lock")
+                .on_hover_text(
+                    "Keys with the middle angle at 85°: Euler lerp swings a and c widely.",
+                )
+                .clicked()
+            {
                 self.keys = vec![[-60.0, 85.0, 30.0], [80.0, 85.0, -100.0]];
             }
-            if ui.button("half turn").clicked() {
+            if ui
+                .button("half turn")
+                .on_hover_text(
+                    "179° apart: close to where the shortest arc flips to the other side.",
+                )
+                .clicked()
+            {
                 self.keys = vec![[0.0, 0.0, 0.0], [0.0, 0.0, 179.0]];
             }
         });
@@ -236,7 +282,7 @@ impl InterpView {
     }
 
     fn content(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>, a: &Analysis) {
-        let w = ((ui.available_width() - 18.0) / 4.0).max(120.0);
+        let (_, w) = layout::columns(ui.available_width(), Method::ALL.len(), 200.0);
         let h = w.min(ui.available_height() * 0.5).max(160.0);
         let cur: Vec<Quat> = Method::ALL
             .iter()
@@ -248,8 +294,9 @@ impl InterpView {
             .iter()
             .map(|qs| qs.iter().map(|q| rotate(*q, Vec3::X) * SPHERE).collect())
             .collect();
-        ui.horizontal(|ui| {
-            for (mi, m) in Method::ALL.into_iter().enumerate() {
+        layout::tiles(ui, Method::ALL.len(), 200.0, |ui, mi, w| {
+            let m = Method::ALL[mi];
+            {
                 let (rect, response) = viewport(ui, egui::vec2(w, h));
                 cx.widgets.mark(&format!("interp:view-{mi}"), rect);
                 self.orbit.interact(ui, &response);
@@ -299,17 +346,19 @@ impl InterpView {
                     paint(ui, rect, scene);
                 }
                 caption(ui, rect, m.name(), m.color());
-                ui.painter().text(
-                    rect.left_bottom() + egui::vec2(8.0, -6.0),
+                overlay(
+                    ui,
+                    rect,
                     egui::Align2::LEFT_BOTTOM,
                     format!("path {:.3} rad", a.lengths[mi]),
                     egui::FontId::monospace(12.0),
-                    egui::Color32::from_gray(210),
+                    crate::style::OVERLAY_TEXT,
                 );
             }
         });
         ui.add_space(6.0);
-        ui.label(egui::RichText::new("Angular speed over t (radians per unit t)").strong());
+        ui.label(egui::RichText::new("Angular speed over t (radians per unit t)").strong())
+            .on_hover_text("How fast the orientation turns at each t. Slerp is flat on each segment; nlerp bulges in the middle; Euler lerp and squad vary.");
         let t = self.t;
         let response = Plot::new("speed_plot")
             .height((ui.available_height() * 0.55).clamp(160.0, 300.0))
@@ -349,7 +398,8 @@ impl InterpView {
                     ],
                 );
                 for (mi, m) in Method::ALL.into_iter().enumerate() {
-                    ui.colored_label(m.color(), m.name());
+                    ui.colored_label(m.color(), m.name())
+                        .on_hover_text(m.help());
                     ui.monospace(format!("{:.4}", a.lengths[mi]));
                     ui.monospace(format!("{:.4}", a.geodesic));
                     let excess = if a.geodesic > 0.0 {
@@ -357,7 +407,7 @@ impl InterpView {
                     } else {
                         0.0
                     };
-                    ui.monospace(format!("{excess:+.2} %"));
+                    ui.monospace(format!("{} %", signed(f64::from(excess), 2)));
                     let (lo, hi) = a.speeds[mi]
                         .iter()
                         .fold((f32::INFINITY, 0.0_f32), |(lo, hi), s| {
@@ -437,15 +487,20 @@ impl View for InterpView {
                 self.t = 0.0;
             }
         }
-        egui::Panel::left("interp_controls")
-            .default_size(320.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
-            });
+        let frame = layout::Frame {
+            id: "interp",
+            width: 320.0,
+            about: ABOUT,
+        };
         let analysis = self.analyse();
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.content(ui, cx, &analysis));
-        });
+        layout::show(
+            ui,
+            cx,
+            self,
+            &frame,
+            |v, ui, cx| v.controls(ui, cx),
+            |v, ui, cx| v.content(ui, cx, &analysis),
+        );
         self.playing
     }
 }

@@ -13,6 +13,7 @@ pub(crate) mod conversions;
 pub(crate) mod drift;
 pub(crate) mod gimbal;
 pub(crate) mod interp;
+pub(crate) mod layout;
 pub(crate) mod worlds;
 
 /// One view of the playground: a tab, a URL (`#key?k=v&...`) and what it shows.
@@ -71,6 +72,10 @@ pub(crate) struct ViewContext<'a> {
     pub(crate) dt: f32,
     /// A wall clock in milliseconds, for budgeting work within a frame.
     pub(crate) now_ms: fn() -> f64,
+    /// The window is narrower than [`layout::NARROW`]: controls at the bottom, tiles stacked.
+    pub(crate) narrow: bool,
+    /// On a narrow window: whether the controls are shown (the top bar's "Controls" button).
+    pub(crate) controls_open: bool,
 }
 
 /// Named screen rectangles of widgets, published for the end-to-end tests.

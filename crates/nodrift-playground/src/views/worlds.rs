@@ -11,8 +11,11 @@ use nodrift::tree::{NodeTrs, TransformTree};
 
 use crate::route::Params;
 use crate::scene::{Camera, Scene, Shading, StaticMesh};
-use crate::view3d::{Orbit, caption, viewport};
-use crate::views::{View, ViewContext};
+use crate::view3d::{Orbit, caption, overlay, viewport};
+use crate::views::{View, ViewContext, layout};
+
+/// What the view is about (`layout::Frame::about`).
+const ABOUT: &str = "f32 has 24 bits of mantissa: at 10^7 m neighbouring f32 numbers are 1 m apart, so every position in a plain f32 world matrix snaps to a 1 m grid. Left: the tree's f32 world matrices, the camera subtracted afterwards in f32 (as an engine does): the arm jumps in 1 m steps, and the translucent ghost is where it really is. Right: world_matrix(id, anchor = camera): the anchor is subtracted in f64 before rounding to f32, so the small numbers sent to the GPU are exact to micrometres.";
 
 /// The distance range of the slider, the URL and the plot, metres.
 const MIN_DISTANCE: f64 = 1.0;
@@ -36,6 +39,11 @@ const STEP: f64 = 1.778_279_410_038_922_8;
 const FLOOR: f64 = -9.0;
 /// Frames the update-time median is taken over.
 const TIMING_FRAMES: usize = 31;
+
+/// The plain f32 path's colour (captions, plot).
+pub(crate) const PLAIN: egui::Color32 = egui::Color32::from_rgb(240, 90, 80);
+/// The anchored path's colour.
+pub(crate) const ANCHORED: egui::Color32 = egui::Color32::from_rgb(110, 150, 255);
 
 /// The direction from the origin to the arm: every coordinate non-zero, so that none is exact.
 fn direction() -> DVec3 {
@@ -328,28 +336,33 @@ impl WorldsView {
                 .logarithmic(true)
                 .suffix(" m")
                 .text("distance from origin"),
-        );
+        )
+        .on_hover_text("How far the arm's base is from the world origin. f32's spacing grows with the distance: 1 m apart at 10^7 m.");
         cx.widgets.mark("worlds:distance", r.rect);
         if r.changed() {
             self.set_distance(d);
         }
         ui.horizontal(|ui| {
             for (e, d) in [(0, 1.0), (3, 1.0e3), (5, 1.0e5), (7, 1.0e7), (8, 1.0e8)] {
-                let r = ui.button(format!("10^{e} m"));
+                let r = ui
+                    .button(format!("10^{e} m"))
+                    .on_hover_text("Move the arm to this distance from the origin.");
                 cx.widgets.mark(&format!("worlds:d{e}"), r.rect);
                 if r.clicked() {
                     self.set_distance(d);
                 }
             }
         });
-        let r = ui.button(if self.paused { "Play" } else { "Pause" });
+        let r = ui
+            .add(
+                egui::Button::new(if self.paused { "Play" } else { "Pause" })
+                    .min_size(egui::vec2(56.0, 0.0)),
+            )
+            .on_hover_text("Animate the arm or hold it (key: space).");
         cx.widgets.mark("worlds:pause", r.rect);
         if r.clicked() {
             self.paused = !self.paused;
         }
-        ui.separator();
-        ui.label(egui::RichText::new("What am I looking at").strong());
-        ui.label("f32 has 24 bits of mantissa: at 10^7 m neighbouring f32 numbers are 1 m apart, so every position in a plain f32 world matrix snaps to a 1 m grid. Left: the tree's f32 world matrices, the camera subtracted afterwards in f32 (as an engine does): the arm jumps in 1 m steps, and the translucent ghost is where it really is. Right: world_matrix(id, anchor = camera): the anchor is subtracted in f64 before rounding to f32, so the small numbers sent to the GPU are exact to micrometres.");
         ui.separator();
         let sampled = self.sampled();
         ui.label(egui::RichText::new("Position error (largest over the nodes)").strong());
@@ -366,7 +379,9 @@ impl WorldsView {
         });
         ui.add_space(4.0);
         let us = median(&self.timings) * 1000.0;
-        let r = ui.monospace(format!("update(): {us:.3} us per frame"));
+        let r = ui
+            .monospace(format!("update(): {us:.3} us per frame"))
+            .on_hover_text("What the anchored matrices cost: TransformTree::update() recomputes the world transforms in f64.");
         cx.widgets.mark("worlds:update-time", r.rect);
         ui.label(
             egui::RichText::new(format!(
@@ -386,8 +401,12 @@ impl WorldsView {
     /// The two viewports: plain f32 on the left, anchored on the right.
     fn viewports(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         let Some(arm) = &mut self.arm else { return };
-        let w = (ui.available_width() - 12.0) / 2.0;
-        let h = (ui.available_height() * 0.55).clamp(220.0, 460.0);
+        let (dir, w, stacked) = layout::pair(ui, 300.0);
+        let h = if stacked {
+            (w * 0.8).min(460.0)
+        } else {
+            (ui.available_height() * 0.55).clamp(220.0, 460.0)
+        };
         let orbit_cam = self.orbit.camera();
         let camera = arm.center() + orbit_cam.eye.as_dvec3();
         // Both cameras sit at the anchor, the origin of the matrices they get.
@@ -402,7 +421,8 @@ impl WorldsView {
         for k in 0..NODES {
             (plain[k], anchored[k]) = arm.matrices(k, camera);
         }
-        ui.horizontal(|ui| {
+        ui.with_layout(dir, |ui| {
+            ui.spacing_mut().item_spacing = egui::vec2(layout::GAP, layout::GAP);
             for (slot, key, title) in [
                 (50, "worlds:view-f32", "plain f32 world matrices"),
                 (
@@ -425,26 +445,23 @@ impl WorldsView {
                     }
                     paint(ui, rect, scene);
                 }
-                let color = if is_plain {
-                    egui::Color32::from_rgb(240, 90, 80)
-                } else {
-                    egui::Color32::from_rgb(110, 150, 255)
-                };
+                let color = if is_plain { PLAIN } else { ANCHORED };
                 caption(ui, rect, title, color);
                 let e = if is_plain {
                     self.now.plain
                 } else {
                     self.now.anchored
                 };
-                ui.painter().text(
-                    rect.left_bottom() + egui::vec2(8.0, -6.0),
+                overlay(
+                    ui,
+                    rect,
                     egui::Align2::LEFT_BOTTOM,
                     format!(
                         "{:.0} m from the origin\nposition error {:.2e} m",
                         self.distance, e
                     ),
                     egui::FontId::monospace(12.0),
-                    egui::Color32::from_gray(210),
+                    crate::style::OVERLAY_TEXT,
                 );
             }
         });
@@ -461,8 +478,8 @@ impl WorldsView {
         let x_now = self.distance.log10();
         let now = self.now;
         let curve = &self.curve;
-        let plain_color = egui::Color32::from_rgb(240, 90, 80);
-        let anchored_color = egui::Color32::from_rgb(110, 150, 255);
+        let plain_color = PLAIN;
+        let anchored_color = ANCHORED;
         let response = Plot::new("worlds_plot")
             .height((ui.available_height() - 8.0).clamp(180.0, 320.0))
             .legend(Legend::default().position(Corner::LeftTop))
@@ -659,17 +676,24 @@ impl View for WorldsView {
             self.phase += cx.dt;
         }
         self.step(cx);
-        egui::Panel::left("worlds_controls")
-            .default_size(320.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                self.viewports(ui, cx);
-                self.plot(ui, cx);
-            });
-        });
+        // The hook reads these; the controls that show them may be hidden (narrow screens).
+        self.sampled();
+        let frame = layout::Frame {
+            id: "worlds",
+            width: 320.0,
+            about: ABOUT,
+        };
+        layout::show(
+            ui,
+            cx,
+            self,
+            &frame,
+            |v, ui, cx| v.controls(ui, cx),
+            |v, ui, cx| {
+                v.viewports(ui, cx);
+                v.plot(ui, cx);
+            },
+        );
         !self.paused
     }
 }

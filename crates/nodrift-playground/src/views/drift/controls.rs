@@ -12,7 +12,7 @@ impl DriftView {
     /// The whole panel.
     pub(super) fn controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         ui.heading("Matrix drift");
-        ui.label("Every frame each strategy sets the rotation of its own 4x4 pose. The naive one reads the scale back from the matrix, so f32 rounding feeds on itself.");
+        ui.label("Every frame each strategy sets the rotation of its own scaled 4x4 pose. The naive one reads the scale back from the matrix, so f32 rounding feeds on itself.");
         ui.add_space(6.0);
         let mut changed = self.run_controls(ui, cx);
         changed |= self.parameters(ui);
@@ -34,7 +34,13 @@ impl DriftView {
         let mut changed = false;
         ui.horizontal(|ui| {
             let playing = self.speed != Speed::Paused;
-            let r = ui.button(if playing { "Pause" } else { "Run" });
+            // One width for both labels: "Reset" stays where it is.
+            let r = ui
+                .add(
+                    egui::Button::new(if playing { "Pause" } else { "Run" })
+                        .min_size(egui::vec2(56.0, 0.0)),
+                )
+                .on_hover_text("Run or pause the simulation (key: space).");
             cx.widgets.mark("drift:play", r.rect);
             if r.clicked() {
                 self.speed = if playing {
@@ -43,20 +49,23 @@ impl DriftView {
                     Speed::Hundred
                 };
             }
-            let r = ui.button("Reset");
+            let r = ui
+                .button("Reset")
+                .on_hover_text("Start again at frame 0 with the same parameters (key: R).");
             cx.widgets.mark("drift:reset", r.rect);
             if r.clicked() {
                 changed = true;
             }
         });
         ui.horizontal_wrapped(|ui| {
-            ui.label("speed");
+            ui.label("speed")
+                .on_hover_text("Simulated frames per displayed frame: ×1 is real time at 60 Hz.");
             for s in Speed::ALL.into_iter().skip(1) {
                 ui.selectable_value(&mut self.speed, s, s.label());
             }
         });
         ui.horizontal(|ui| {
-            ui.label("fast-forward");
+            ui.label("fast-forward").on_hover_text("Simulate that many more frames as fast as the machine can, a chunk per displayed frame (key F: one million).");
             for (label, n, key) in [
                 ("+100k", 100_000, "drift:ff100k"),
                 ("+1M", 1_000_000, "drift:ff1m"),
@@ -70,34 +79,47 @@ impl DriftView {
                 }
             }
         });
-        if let Some((start, target)) = self.fast_forward {
-            let done = self.frames_simulated().saturating_sub(start);
-            let frac = done as f32 / (target - start).max(1) as f32;
+        // The progress row keeps its place while no fast-forward runs, so nothing under it
+        // moves when one starts.
+        let (done, total) = self.fast_forward.map_or((0, 1), |(start, target)| {
+            (
+                self.frames_simulated().saturating_sub(start),
+                (target - start).max(1),
+            )
+        });
+        ui.scope(|ui| {
+            if self.fast_forward.is_none() {
+                ui.set_invisible();
+            }
             ui.horizontal(|ui| {
                 let r = ui.add(
-                    egui::ProgressBar::new(frac)
+                    egui::ProgressBar::new(done as f32 / total as f32)
                         .desired_width(200.0)
-                        .text(format!(
-                            "{} / {} frames",
-                            fmt_int(done),
-                            fmt_int(target - start)
-                        )),
+                        .text(format!("{} / {} frames", fmt_int(done), fmt_int(total))),
                 );
-                cx.widgets.mark("drift:progress", r.rect);
+                if self.fast_forward.is_some() {
+                    cx.widgets.mark("drift:progress", r.rect);
+                }
                 if ui.button("stop").clicked() {
                     self.fast_forward = None;
                 }
             });
-        }
+        });
+        let running = self.speed != Speed::Paused || self.fast_forward.is_some();
+        let rate = match (running, self.rate.rate()) {
+            (false, _) => "paused".to_owned(),
+            (true, None) => "measuring speed".to_owned(),
+            (true, Some(r)) => format!("{:.2} M frames/s", r / 1e6),
+        };
         ui.label(
             egui::RichText::new(format!(
-                "{} frames simulated · {:.2} M frames/s",
+                "{} frames simulated · {rate}",
                 fmt_int(self.frames_simulated()),
-                self.sim_rate / 1e6
             ))
             .monospace()
             .small(),
-        );
+        )
+        .on_hover_text("How fast this machine runs the five strategies, measured over at least 2 ms of stepping (one chunk is shorter than the browser's clock resolution).");
         ui.label(
             egui::RichText::new(format!(
                 "= {} at 60 Hz",
@@ -120,9 +142,12 @@ impl DriftView {
             .num_columns(2)
             .spacing([8.0, 6.0])
             .show(ui, |ui| {
-                ui.label("scale");
+                ui.label("scale").on_hover_text("The objects' scale. Drift is relative: its size hardly matters, but a non-uniform scale drifts differently per axis.");
                 ui.vertical(|ui| {
-                    changed |= ui.checkbox(&mut self.uniform, "uniform").changed();
+                    changed |= ui
+                        .checkbox(&mut self.uniform, "uniform")
+                        .on_hover_text("One scale for x, y and z; off: three.")
+                        .changed();
                     if self.uniform {
                         let mut s = self.params.scale.x;
                         if ui
@@ -148,7 +173,7 @@ impl DriftView {
                 });
                 ui.end_row();
 
-                ui.label("turn per frame");
+                ui.label("turn per frame").on_hover_text("The rotation added every frame, about the axis below.");
                 let mut d = self.params.angle_per_frame.to_degrees();
                 if ui
                     .add(
@@ -163,7 +188,7 @@ impl DriftView {
                 }
                 ui.end_row();
 
-                ui.label("axis");
+                ui.label("axis").on_hover_text("The axis of the turn (any length: it is normalized).");
                 ui.vertical(|ui| {
                     ui.horizontal(|ui| {
                         for c in 0..3 {
@@ -188,7 +213,7 @@ impl DriftView {
                 });
                 ui.end_row();
 
-                ui.label("rotation source");
+                ui.label("rotation source").on_hover_text("How each frame's rotation is made before it is set. It changes how fast the naive path drifts, not whether it does.");
                 ui.vertical(|ui| {
                     let sources = [
                         (
@@ -204,7 +229,7 @@ impl DriftView {
                         (
                             RotationSource::IncrementalProduct,
                             "incremental product q·Δq",
-                            None,
+                            Some("The last frame's rotation times one small step, renormalized: what an animation that accumulates does"),
                         ),
                     ];
                     for (source, label, hover) in sources {
@@ -217,12 +242,14 @@ impl DriftView {
                 });
                 ui.end_row();
 
-                ui.label("quantize grid");
+                let grid_help = "The quantized-scale strategy rounds the scale it reads back to a multiple of this step, so a drift smaller than half a step is undone every frame. A coarse grid also rounds the scales you can have.";
+                ui.label("quantize grid").on_hover_text(grid_help);
                 changed |= ui
                     .add(
                         egui::Slider::new(&mut self.grid_log2, 1..=20)
                             .custom_formatter(|v, _| format!("1/{}", 1_u64 << (v as u32))),
                     )
+                    .on_hover_text(grid_help)
                     .changed();
                 ui.end_row();
             });
@@ -238,18 +265,20 @@ impl DriftView {
             &mut self.exaggerate,
             egui::RichText::new("Exaggerate (not f32!)")
                 .strong()
-                .color(egui::Color32::from_rgb(255, 200, 90)),
-        );
+                .color(crate::style::NOTE),
+        )
+        .on_hover_text("Round every matrix to fewer mantissa bits after each frame, so drift that takes f32 hours shows in seconds. A teaching aid: the numbers are then not f32's.");
         cx.widgets.mark("drift:exaggerate", r.rect);
         changed |= r.changed();
         ui.add_enabled_ui(self.exaggerate, |ui| {
             changed |= ui
                 .add(egui::Slider::new(&mut self.bits, 2..=22).text("mantissa bits"))
+                .on_hover_text("Bits kept after the leading 1: f32 keeps 23, f16 10, bfloat16 7. Fewer bits, faster drift.")
                 .changed();
         });
         ui.label(
             egui::RichText::new(format!(
-                "Rounds every matrix to {} mantissa bits after each frame (f32 has 23, f16 10, bf16 7), so the drift shows in seconds. The results then are NOT the seed's f32 numbers.",
+                "Rounds every matrix to {} mantissa bits after each frame (f32 has 23, f16 10, bf16 7), so the drift shows in seconds. The results then are NOT the f32 numbers of the note's table.",
                 self.bits
             ))
             .small()

@@ -13,7 +13,7 @@ use nodrift::glam::Vec3;
 
 use crate::route::{self, Params as HashParams};
 use crate::view3d::Orbit;
-use crate::views::{View, ViewContext};
+use crate::views::{View, ViewContext, layout};
 
 mod controls;
 mod plot;
@@ -63,7 +63,7 @@ impl Speed {
 
 /// Colour of a strategy in the plot, the table and the 3D view.
 #[must_use]
-pub(crate) fn strategy_color(s: Strategy) -> egui::Color32 {
+pub(crate) const fn strategy_color(s: Strategy) -> egui::Color32 {
     match s {
         Strategy::Naive => egui::Color32::from_rgb(240, 90, 80),
         Strategy::RotationAndScale => egui::Color32::from_rgb(110, 210, 120),
@@ -85,13 +85,68 @@ fn strategy_title(s: Strategy) -> &'static str {
 
 fn seed_verdict(s: Strategy) -> &'static str {
     match s {
-        Strategy::Naive => "seed: drifts",
-        Strategy::RotationAndScale => "seed: correct, user keeps the scale",
-        Strategy::QuantizedScale => "seed: works, still smooth",
-        Strategy::GramSchmidt => "seed: hard for interpolation",
-        Strategy::Trs => "seed: correct (Pose)",
+        Strategy::Naive => "note: drifts",
+        Strategy::RotationAndScale => "note: correct, user keeps the scale",
+        Strategy::QuantizedScale => "note: works, still smooth",
+        Strategy::GramSchmidt => "note: hard for interpolation",
+        Strategy::Trs => "note: correct (Pose)",
     }
 }
+
+/// What a strategy does, for its tooltip.
+fn strategy_help(s: Strategy) -> &'static str {
+    match s {
+        Strategy::Naive => {
+            "Reads the scale back out of the 4x4 matrix (the length of each column), builds the 3x3 from the new rotation and multiplies the scale back in. Each read has f32 rounding in it, and the next frame reads the rounded result: the error accumulates."
+        }
+        Strategy::RotationAndScale => {
+            "Sets rotation and scale together from a scale the caller keeps: nothing is read back from the matrix, so nothing accumulates. The burden is on the caller."
+        }
+        Strategy::QuantizedScale => {
+            "Reads the scale back like the naive path, then rounds it to the quantize grid: drift smaller than half a grid step is undone every frame."
+        }
+        Strategy::GramSchmidt => {
+            "The rotation lives in the matrix: every frame the 3x3 part is turned by the frame's step, then re-orthonormalized by Gram-Schmidt (the column directions made perpendicular one after the other, x first; each column keeps its length). That keeps the axes perpendicular, but not the scale, and a matrix is hard to interpolate."
+        }
+        Strategy::Trs => {
+            "Keeps translation, rotation (a quaternion) and scale apart and composes the matrix when it is needed (the note's Pose): setting the rotation never touches the scale."
+        }
+    }
+}
+
+/// The simulator's speed, frames per second of stepping. A chunk of 100 frames takes less than
+/// a browser's clock resolution (0.1 ms), so a rate from one chunk jumps between about 1 M and
+/// 100 M. The meter sums the clock readings instead, and gives a rate once they add up to
+/// [`RateMeter::MIN_MS`] (a few percent of error at 0.1 ms ticks); past [`RateMeter::WINDOW_MS`]
+/// it halves both sums, so the rate follows changes.
+#[derive(Debug, Default)]
+struct RateMeter {
+    frames: f64,
+    ms: f64,
+}
+
+impl RateMeter {
+    const MIN_MS: f64 = 2.0;
+    const WINDOW_MS: f64 = 100.0;
+
+    /// `frames` frames stepped in `ms` milliseconds (as the clock read them).
+    fn add(&mut self, frames: u64, ms: f64) {
+        self.frames += frames as f64;
+        self.ms += ms.max(0.0);
+        if self.ms > Self::WINDOW_MS {
+            self.frames *= 0.5;
+            self.ms *= 0.5;
+        }
+    }
+
+    /// Frames per second; `None` until enough time was measured.
+    fn rate(&self) -> Option<f64> {
+        (self.ms >= Self::MIN_MS).then(|| self.frames / self.ms * 1000.0)
+    }
+}
+
+/// What the view is about, in a few sentences (`layout::Frame::about`).
+const ABOUT: &str = "The source note nodrift started from describes an experiment: set the rotation of a scaled 4x4 matrix once per frame, in f32, the way engines do it (read the scale back out of the matrix, rebuild the 3x3 part from a quaternion, scale it again), and count the frames until the scale is off by 0.001 %, 0.01 %, ... 1 %. Here the five strategies the note weighs run that experiment side by side. The 3D views show the naive object (white) over its true size (the blue ghost) and the Trs object; the plot shows each strategy's scale error against the frame, with the note's table as white diamonds; the tables recompute the note's table and each strategy's worst errors.";
 
 /// The Drift view.
 pub(crate) struct DriftView {
@@ -104,7 +159,7 @@ pub(crate) struct DriftView {
     speed: Speed,
     fast_forward: Option<(u64, u64)>,
     chunk: u64,
-    sim_rate: f64,
+    rate: RateMeter,
     show_orthogonality: bool,
     orbit: Orbit,
 }
@@ -122,7 +177,7 @@ impl Default for DriftView {
             speed: Speed::Hundred,
             fast_forward: None,
             chunk: 2_000,
-            sim_rate: 0.0,
+            rate: RateMeter::default(),
             show_orthogonality: false,
             orbit: Orbit::new(Vec3::ZERO, 3.2),
         };
@@ -159,8 +214,7 @@ impl DriftView {
                     break;
                 }
             }
-            let spent = ((cx.now_ms)() - start).max(0.01);
-            self.sim_rate = done as f64 / spent * 1000.0;
+            self.rate.add(done, (cx.now_ms)() - start);
             if sim.frames_done() >= target {
                 self.fast_forward = None;
             }
@@ -169,8 +223,7 @@ impl DriftView {
             if n > 0 {
                 let t0 = (cx.now_ms)();
                 sim.step(n);
-                let spent = ((cx.now_ms)() - t0).max(0.001);
-                self.sim_rate = n as f64 / spent * 1000.0;
+                self.rate.add(n, (cx.now_ms)() - t0);
             }
         }
     }
@@ -178,9 +231,8 @@ impl DriftView {
     /// The right side: 3D, plot, tables.
     fn results(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         let Ok(sim) = &self.sim else { return };
-        let full = ui.available_width();
         let h3d = (ui.available_height() * 0.36).clamp(200.0, 340.0);
-        viewports::show(ui, cx, &mut self.orbit, sim, full, h3d);
+        viewports::show(ui, cx, &mut self.orbit, sim, h3d);
         plot::show(ui, cx, sim, &mut self.show_orthogonality);
         ui.add_space(6.0);
         table::seed_table(ui, sim, self.exaggerate.then_some(self.bits));
@@ -211,7 +263,7 @@ impl View for DriftView {
                 )),
             ),
             ("exaggerate", f64::from(u8::from(self.exaggerate))),
-            ("simRate", self.sim_rate),
+            ("simRate", self.rate.rate().unwrap_or(0.0)),
         ];
         if let Ok(sim) = &self.sim {
             v.push(("naiveMaxError", sim.result(Strategy::Naive).max_scale_error));
@@ -304,22 +356,27 @@ impl View for DriftView {
         }
         self.step(cx);
 
-        egui::Panel::left("drift_controls")
-            .default_size(310.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, cx));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| match &self.sim {
+        let frame = layout::Frame {
+            id: "drift",
+            width: 310.0,
+            about: ABOUT,
+        };
+        layout::show(
+            ui,
+            cx,
+            self,
+            &frame,
+            |v, ui, cx| v.controls(ui, cx),
+            |v, ui, cx| match &v.sim {
                 Err(e) => {
                     ui.colored_label(
-                        egui::Color32::LIGHT_RED,
+                        crate::style::ERROR,
                         format!("nodrift rejected the parameters: {e}"),
                     );
                 }
-                Ok(_) => self.results(ui, cx),
-            });
-        });
+                Ok(_) => v.results(ui, cx),
+            },
+        );
         self.speed != Speed::Paused || self.fast_forward.is_some()
     }
 }
@@ -348,6 +405,34 @@ mod tests {
         assert_eq!(fmt_int(12), "12");
         assert_eq!(plot::pow10_label(3.0), "1e3");
         assert_eq!(plot::pow10_label(2.5), "");
+    }
+
+    /// A clock that reads 0 or 0.1 ms for chunks of 1 us: the rate is still about right.
+    #[test]
+    fn the_rate_meter_averages_over_a_coarse_clock() {
+        let mut m = RateMeter::default();
+        // 100 frames of 1 us each per chunk (100 M frames/s), on a clock of 0.1 ms ticks:
+        // one chunk in 100 reads 0.1 ms, the others 0.
+        let mut t = 0.0_f64;
+        for _ in 0..100_000 {
+            let before = (t / 0.1).floor() * 0.1;
+            t += 0.001;
+            let after = (t / 0.1).floor() * 0.1;
+            m.add(100, after - before);
+        }
+        let rate = m.rate().unwrap_or(0.0);
+        assert!((rate / 1e8 - 1.0).abs() < 0.05, "{rate}");
+        // Then 10 times slower: within a second the rate follows.
+        for _ in 0..100_000 {
+            m.add(100, 0.01);
+        }
+        let rate = m.rate().unwrap_or(0.0);
+        assert!((rate / 1e7 - 1.0).abs() < 0.05, "{rate}");
+        // Before enough time is measured there is no rate to show.
+        let mut m = RateMeter::default();
+        m.add(100, 0.0);
+        m.add(100, 0.1);
+        assert_eq!(m.rate(), None);
     }
 
     #[test]

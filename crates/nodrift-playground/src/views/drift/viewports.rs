@@ -6,29 +6,31 @@ use nodrift::glam::{Mat4, Vec3};
 
 use super::{strategy_color, strategy_title};
 use crate::scene::{Scene, Shading, StaticMesh};
-use crate::view3d::{Orbit, caption, viewport};
+use crate::view3d::{Orbit, caption, overlay, viewport};
 use crate::views::ViewContext;
 use crate::views::common::sci;
+use crate::views::layout;
 
-/// Both viewports side by side, `full` wide and `h3d` high, one camera.
+/// Both viewports `h3d` high, one camera: side by side, or one under the other when they would
+/// be narrower than 300 px.
 pub(super) fn show(
     ui: &mut egui::Ui,
     cx: &mut ViewContext<'_>,
     orbit: &mut Orbit,
     sim: &Simulator,
-    full: f32,
     h3d: f32,
 ) {
     // 3D: naive next to Trs, each in its own viewport, one camera.
-    ui.horizontal(|ui| {
-        let w = (full - 12.0) / 2.0;
-        let trs = sim.result(Strategy::Trs);
-        let k = 1.0 / sim.params().scale.abs().max_element();
-        let display = Mat4::from_scale(Vec3::splat(k));
-        for (slot, strat, ghost) in [
-            (0, Strategy::Naive, Some(trs.matrix)),
-            (1, Strategy::Trs, None),
-        ] {
+    let trs = sim.result(Strategy::Trs);
+    let k = 1.0 / sim.params().scale.abs().max_element();
+    let display = Mat4::from_scale(Vec3::splat(k));
+    let tiles = [
+        (0, Strategy::Naive, Some(trs.matrix)),
+        (1, Strategy::Trs, None),
+    ];
+    layout::tiles(ui, tiles.len(), 300.0, |ui, i, w| {
+        let (slot, strat, ghost) = tiles[i];
+        {
             let (rect, response) = viewport(ui, egui::vec2(w, h3d));
             cx.widgets.mark(
                 if slot == 0 {
@@ -69,22 +71,29 @@ pub(super) fn show(
                 r.scale.z,
                 sci(rel)
             );
-            ui.painter().text(
-                rect.left_bottom() + egui::vec2(8.0, -6.0),
+            overlay(
+                ui,
+                rect,
                 egui::Align2::LEFT_BOTTOM,
                 text,
                 egui::FontId::monospace(12.0),
-                egui::Color32::from_gray(210),
+                crate::style::OVERLAY_TEXT,
             );
             if slot == 0 {
-                ui.painter().text(
-                    rect.right_top() + egui::vec2(-8.0, 6.0),
+                let r = overlay(
+                    ui,
+                    rect,
                     egui::Align2::RIGHT_TOP,
                     "ghost = true size (Trs)",
                     egui::FontId::proportional(12.0),
-                    egui::Color32::from_rgb(140, 180, 255),
+                    GHOST,
                 );
+                ui.interact(r, ui.scope_id().with("ghost"), egui::Sense::hover())
+                    .on_hover_text("The translucent blue plane is the Trs object's size, which stays exact: where the white naive plane sticks out of it or sinks into it, its scale has drifted.");
             }
         }
     });
 }
+
+/// The ghost's note (the ghost's own blue, lighter).
+pub(crate) const GHOST: egui::Color32 = egui::Color32::from_rgb(140, 180, 255);
