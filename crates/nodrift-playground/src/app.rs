@@ -224,8 +224,9 @@ impl PlaygroundApp {
         let spacing = ui.spacing().item_spacing.x;
         let r = if ui.available_width() >= width + 2.0 * spacing {
             let height = ui.spacing().interact_size.y;
+            // A hair less than all that is left: all of it wraps to the next row.
             ui.allocate_ui_with_layout(
-                egui::vec2(ui.available_width(), height),
+                egui::vec2(ui.available_width() - spacing, height),
                 egui::Layout::right_to_left(egui::Align::Center),
                 |ui| ui.label(text).on_hover_text(hover),
             )

@@ -182,6 +182,23 @@ mod tests {
         assert_eq!(signed(0.0, 2), "0.00");
         assert_eq!(signed(1.5, 2), "+1.50");
         assert_eq!(signed(-1.5, 1), "-1.5");
+        use crate::views::common::{error_text, people};
+        assert_eq!(people(-1.0), "-1");
+        assert_eq!(people(-0.0), "0");
+        assert_eq!(people(0.25), "0.25");
+        assert_eq!(people(1234.6), "1235");
+        assert_eq!(people(12.345_67), "12.35");
+        assert_eq!(people(2.5e-8), "2.5e-8");
+        assert_eq!(people(-3.0e7), "-3e7");
+        assert_eq!(
+            error_text(&nodrift::Error::Reflection { determinant: -1.0 }),
+            "matrix is a reflection (determinant -1 < 0): no rotation equals it; decompose it into a transform with a negative scale instead"
+        );
+        assert!(
+            nodrift::Error::Reflection { determinant: -1.0 }
+                .to_string()
+                .contains("-1e0")
+        );
     }
 
     #[test]

@@ -47,6 +47,43 @@ pub(crate) fn no_negative_zero(s: String) -> String {
     }
 }
 
+/// A number for people: "-1", "0.25", "1234.5", "2.5e-8" (up to 4 significant digits, no
+/// "1e0", no "-0").
+#[must_use]
+pub(crate) fn people(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return no_negative_zero(format!("{x}"));
+    }
+    let trim = |m: &str| -> String {
+        if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            m.to_owned()
+        }
+    };
+    if (1e-3..1e5).contains(&x.abs()) {
+        // Four significant digits.
+        let decimals = (3 - x.abs().log10().floor() as i32).max(0) as usize;
+        no_negative_zero(trim(&format!("{x:.decimals$}")))
+    } else {
+        let s = format!("{x:.3e}");
+        match s.split_once('e') {
+            Some((m, e)) => format!("{}e{e}", trim(m)),
+            None => s,
+        }
+    }
+}
+
+/// A core error's message with its numbers written by [`people`] ("determinant -1", not
+/// "determinant -1e0").
+#[must_use]
+pub(crate) fn error_text(e: &nodrift::Error) -> String {
+    let mut out = String::new();
+    // Writing into a String cannot fail.
+    let _ = e.write_message(&mut out, &|x| people(f64::from(x)));
+    out
+}
+
 /// `v` with `decimals` decimals and a sign, except for a zero ("+1.50", "-0.25", "0.00").
 #[must_use]
 pub(crate) fn signed(v: f64, decimals: usize) -> String {

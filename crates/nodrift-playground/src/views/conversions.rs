@@ -8,7 +8,7 @@ use nodrift::glam::{Mat3, Mat4, Quat, Vec3};
 use crate::route::{self, Params};
 use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{Orbit, caption, colors, viewport};
-use crate::views::common::{deg, header_row, order_picker, rad, rot4, sci};
+use crate::views::common::{deg, error_text, header_row, order_picker, rad, rot4, sci};
 use crate::views::{View, ViewContext, layout};
 
 /// What the view is about (`layout::Frame::about`).
@@ -171,7 +171,7 @@ impl ConversionsView {
                     self.mode = Input::Matrix;
                     self.matrix = rows_of(Mat3::from_mat4(Mat4::from_cols_slice(&n)));
                 }
-                Err(e) => self.paste_error = Some(e.to_string()),
+                Err(e) => self.paste_error = Some(error_text(&e)),
             },
             Ok(n) => {
                 self.paste_error = Some(format!(
@@ -354,7 +354,10 @@ impl ConversionsView {
         let q = match self.rotation() {
             Ok(q) => q,
             Err(e) => {
-                ui.colored_label(egui::Color32::LIGHT_RED, format!("nodrift: {e}"));
+                ui.colored_label(
+                    egui::Color32::LIGHT_RED,
+                    format!("nodrift: {}", error_text(&e)),
+                );
                 return;
             }
         };
@@ -397,7 +400,7 @@ impl ConversionsView {
                     ));
                 }
                 Err(e) => {
-                    ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+                    ui.colored_label(egui::Color32::LIGHT_RED, error_text(&e));
                 }
             }
             ui.add_space(4.0);
@@ -418,7 +421,7 @@ impl ConversionsView {
                     ));
                 }
                 Err(e) => {
-                    ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+                    ui.colored_label(egui::Color32::LIGHT_RED, error_text(&e));
                 }
             }
             if euler::is_gimbal_locked(self.order, q) {
@@ -473,7 +476,7 @@ impl ConversionsView {
                     ui.label(name);
                     match r.and_then(|back| nodrift::quat::angle_between(q, back)) {
                         Ok(err) => ui.monospace(format!("{} rad", sci(f64::from(err)))),
-                        Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, e.to_string()),
+                        Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, error_text(&e)),
                     };
                     ui.end_row();
                 }

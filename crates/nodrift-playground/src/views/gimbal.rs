@@ -221,7 +221,7 @@ impl GimbalView {
                 ));
             }
             Err(e) => {
-                ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+                ui.colored_label(crate::style::ERROR, crate::views::common::error_text(&e));
             }
         }
         ui.label(

@@ -58,8 +58,16 @@ pub(crate) fn show<T: ?Sized>(
         egui::ScrollArea::vertical()
             .id_salt((frame.id, "main"))
             .show(ui, |ui| {
-                about(ui, cx, frame);
-                main(state, ui, cx);
+                // Room on the right for the scroll bar, which floats over the content.
+                egui::Frame::NONE
+                    .inner_margin(egui::Margin {
+                        right: 10,
+                        ..egui::Margin::ZERO
+                    })
+                    .show(ui, |ui| {
+                        about(ui, cx, frame);
+                        main(state, ui, cx);
+                    });
             });
     });
 }

@@ -371,7 +371,10 @@ impl View for DriftView {
                 Err(e) => {
                     ui.colored_label(
                         crate::style::ERROR,
-                        format!("nodrift rejected the parameters: {e}"),
+                        format!(
+                            "nodrift rejected the parameters: {}",
+                            crate::views::common::error_text(e)
+                        ),
                     );
                 }
                 Ok(_) => v.results(ui, cx),
