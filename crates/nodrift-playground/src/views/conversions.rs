@@ -229,7 +229,8 @@ impl ConversionsView {
                         "|q| = {len:.6} (normalized by nodrift::quat::normalize)"
                     ))
                     .small(),
-                );
+                )
+                .on_hover_text("Only unit quaternions are rotations: a typed one of another length is divided by its length first. q and -q are the same rotation.");
             }
             Input::AxisAngle => {
                 ui.horizontal(|ui| {
@@ -302,7 +303,8 @@ impl ConversionsView {
             }
         }
         ui.add_space(8.0);
-        ui.label(egui::RichText::new("or paste numbers (Enter):").small());
+        ui.label(egui::RichText::new("or paste numbers (Enter):").small())
+            .on_hover_text("3 numbers: Euler angles in degrees, in the order above; 4: a quaternion x, y, z, w; 9 or 16: a 3x3 or 4x4 matrix, column by column as WebGL and three.js store it. Commas, spaces, brackets and semicolons all separate.");
         let r = ui.add(
             egui::TextEdit::singleline(&mut self.paste)
                 .hint_text("0.1, 0.2, 0.3, 0.927  or 9 / 16 column-major")
