@@ -222,11 +222,12 @@ impl PlaygroundApp {
             .x;
         let hover = "CPU: time eframe spent on the last frames (UI, tessellation, GPU submit). Interval: time between frames, smoothed; the worst of the last 120 is in the test hook.";
         let spacing = ui.spacing().item_spacing.x;
-        let r = if ui.available_width() >= width + 2.0 * spacing {
+        // What is left of this row (`available_width` is a whole row in a wrapping layout).
+        let left = ui.available_size_before_wrap().x;
+        let r = if left >= width + 2.0 * spacing {
             let height = ui.spacing().interact_size.y;
-            // A hair less than all that is left: all of it wraps to the next row.
             ui.allocate_ui_with_layout(
-                egui::vec2(ui.available_width() - spacing, height),
+                egui::vec2(left - spacing, height),
                 egui::Layout::right_to_left(egui::Align::Center),
                 |ui| ui.label(text).on_hover_text(hover),
             )
