@@ -55,6 +55,8 @@ pub struct PlaygroundApp {
     widgets: Widgets,
     /// The last text an export button copied, for the test hook.
     copied: Option<String>,
+    /// On a narrow window: whether the views' controls are shown (under the view).
+    controls_open: bool,
 }
 
 impl PlaygroundApp {
@@ -83,9 +85,8 @@ impl PlaygroundApp {
         };
         crate::fonts::install(&cc.egui_ctx);
         cc.egui_ctx.set_theme(egui::Theme::Dark);
-        cc.egui_ctx.style_mut_of(egui::Theme::Dark, |style| {
-            style.visuals.panel_fill = egui::Color32::from_rgb(16, 18, 22);
-        });
+        cc.egui_ctx
+            .style_mut_of(egui::Theme::Dark, crate::style::apply);
         let mut app = Self {
             views: views::all(),
             current: 0,
@@ -96,6 +97,7 @@ impl PlaygroundApp {
             hash_written_at: 0.0,
             widgets: Widgets::default(),
             copied: None,
+            controls_open: true,
         };
         app.apply_hash(initial_hash);
         app.last_hash = initial_hash.to_owned();
@@ -149,35 +151,103 @@ impl PlaygroundApp {
         }
     }
 
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            ui.heading(egui::RichText::new("nodrift").strong().color(egui::Color32::from_rgb(255, 190, 90)));
-            ui.label(egui::RichText::new("playground").weak());
-            ui.separator();
+    /// The title, the links, the tabs and the frame-time readout, wrapped onto more rows when
+    /// the window is narrow, so that no tab is ever under another widget or off screen.
+    fn top_bar(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        // Touch targets on a narrow screen: 32 px high (WCAG asks for at least 24).
+        let min = egui::vec2(0.0, if narrow { 32.0 } else { 0.0 });
+        ui.horizontal_wrapped(|ui| {
+            let r = ui.heading(egui::RichText::new("nodrift").strong().color(crate::views::common::TITLE));
+            self.widgets.mark("top:title", r.rect);
+            if !narrow {
+                ui.label(egui::RichText::new("playground").weak());
+            }
+            // Hyperlinks work on the web without eframe's `links` feature (that one is the
+            // native browser launcher); a new tab keeps the playground's state.
+            let repo = env!("CARGO_PKG_REPOSITORY");
+            let r = ui
+                .add(egui::Hyperlink::from_label_and_url("README", format!("{repo}#readme")).open_in_new_tab(true))
+                .on_hover_text("What nodrift is, its JavaScript and Rust API, and the measurements behind this playground.");
+            self.widgets.mark("top:readme", r.rect);
+            let r = ui
+                .add(egui::Hyperlink::from_label_and_url("npm package", "https://www.npmjs.com/package/nodrift").open_in_new_tab(true))
+                .on_hover_text("The library as an npm package: the same core, compiled to WebAssembly, for JavaScript.");
+            self.widgets.mark("top:npm", r.rect);
+            self.copy_link_button(ui, min);
+            if narrow {
+                let r = ui
+                    .add(egui::Button::selectable(self.controls_open, "Controls").min_size(min))
+                    .on_hover_text("Show or hide this view's controls (under the view on a narrow screen).");
+                self.widgets.mark("top:controls", r.rect);
+                if r.clicked() {
+                    self.controls_open = !self.controls_open;
+                }
+                ui.end_row();
+            } else {
+                ui.separator();
+            }
             for (i, view) in self.views.iter().enumerate() {
                 let label = format!("{} {}", i + 1, view.title());
-                let r = ui.selectable_label(self.current == i, label);
+                let r = ui.add(egui::Button::selectable(self.current == i, label).min_size(min));
                 self.widgets.mark(&format!("tab:{}", view.key()), r.rect);
                 if r.clicked() {
                     self.current = i;
                 }
             }
-            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                self.copy_link_button(ui);
-                let fps = if self.stats.interval_ms > 0.0 { 1000.0 / self.stats.interval_ms } else { 0.0 };
-                let text = format!(
-                    "{} · frame {:.1} ms CPU · {:.1} ms interval ({fps:.0} fps)",
-                    self.backend, self.stats.cpu_ms, self.stats.interval_ms
-                );
-                ui.label(egui::RichText::new(text).small().monospace())
-                    .on_hover_text("CPU: time eframe spent on the last frames (UI, tessellation, GPU submit). Interval: time between frames, smoothed; the worst of the last 120 is in the test hook.");
-            });
+            self.readout(ui, narrow);
         });
     }
 
+    /// The backend and frame times: at the right end of the tabs' row when it fits there,
+    /// else on a row of its own.
+    fn readout(&mut self, ui: &mut egui::Ui, narrow: bool) {
+        let fps = if self.stats.interval_ms > 0.0 {
+            1000.0 / self.stats.interval_ms
+        } else {
+            0.0
+        };
+        let text = if narrow {
+            format!("{} · {fps:.0} fps", self.backend)
+        } else {
+            format!(
+                "{} · frame {:.1} ms CPU · {:.1} ms interval ({fps:.0} fps)",
+                self.backend, self.stats.cpu_ms, self.stats.interval_ms
+            )
+        };
+        let text = egui::RichText::new(text).small().weak();
+        let width = egui::WidgetText::from(text.clone())
+            .into_galley(
+                ui,
+                Some(egui::TextWrapMode::Extend),
+                f32::INFINITY,
+                egui::TextStyle::Small,
+            )
+            .size()
+            .x;
+        let hover = "CPU: time eframe spent on the last frames (UI, tessellation, GPU submit). Interval: time between frames, smoothed; the worst of the last 120 is in the test hook.";
+        let spacing = ui.spacing().item_spacing.x;
+        // What is left of this row (`available_width` is a whole row in a wrapping layout).
+        let left = ui.available_size_before_wrap().x;
+        let r = if left >= width + 2.0 * spacing {
+            let height = ui.spacing().interact_size.y;
+            ui.allocate_ui_with_layout(
+                egui::vec2(left - spacing, height),
+                egui::Layout::right_to_left(egui::Align::Center),
+                |ui| ui.label(text).on_hover_text(hover),
+            )
+            .inner
+        } else {
+            ui.end_row();
+            ui.label(text).on_hover_text(hover)
+        };
+        self.widgets.mark("top:stats", r.rect);
+    }
+
     /// "copy link": the page's address with the canonical hash of what is shown now.
-    fn copy_link_button(&mut self, ui: &mut egui::Ui) {
-        let r = ui.small_button("copy link");
+    fn copy_link_button(&mut self, ui: &mut egui::Ui, min: egui::Vec2) {
+        let r = ui
+            .add(egui::Button::new("copy link").min_size(min))
+            .on_hover_text("Copies the address of exactly what is shown now: opening it gives the same view and values.");
         self.widgets.mark("copy-link", r.rect);
         if r.clicked() {
             let link = crate::platform::page_url() + &self.current_route().format();
@@ -237,9 +307,10 @@ impl eframe::App for PlaygroundApp {
         self.sync_hash(&ctx);
         self.shortcuts(&ctx);
 
+        let narrow = ctx.content_rect().width() < views::layout::NARROW;
         egui::Panel::top("tabs").show(ui, |ui| {
             ui.add_space(4.0);
-            self.top_bar(ui);
+            self.top_bar(ui, narrow);
             ui.add_space(2.0);
         });
         egui::CentralPanel::default_margins().show(ui, |ui| {
@@ -261,6 +332,8 @@ impl eframe::App for PlaygroundApp {
                 now_ms: crate::platform::now_ms,
                 copied: &mut self.copied,
                 download: crate::platform::DOWNLOAD,
+                narrow,
+                controls_open: self.controls_open,
             };
             if self.views[self.current].ui(ui, &mut cx) {
                 ctx.request_repaint();

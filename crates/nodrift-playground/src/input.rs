@@ -189,13 +189,10 @@ impl Notes {
     /// Shows the notes (nothing when there are none).
     pub(crate) fn ui(&self, ui: &mut egui::Ui) {
         for n in &self.0 {
-            ui.colored_label(egui::Color32::from_rgb(255, 200, 110), n);
+            ui.colored_label(crate::style::NOTE, n);
         }
     }
 }
-
-/// The colour of an input error at its field.
-pub(crate) const ERROR_COLOR: egui::Color32 = egui::Color32::from_rgb(255, 120, 110);
 
 #[cfg(test)]
 mod tests {

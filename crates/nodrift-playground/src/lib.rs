@@ -38,6 +38,7 @@ mod fonts;
 mod input;
 mod route;
 mod scene;
+mod style;
 mod view3d;
 mod views;
 

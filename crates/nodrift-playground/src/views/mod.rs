@@ -14,6 +14,7 @@ pub(crate) mod conversions;
 pub(crate) mod drift;
 pub(crate) mod gimbal;
 pub(crate) mod interp;
+pub(crate) mod layout;
 pub(crate) mod worlds;
 
 /// One view of the playground: a tab, a URL (`#key?k=v&...`) and what it shows.
@@ -76,6 +77,10 @@ pub(crate) struct ViewContext<'a> {
     pub(crate) copied: &'a mut Option<String>,
     /// Saves a text as a file (`name`, `text`); `None` where the host cannot.
     pub(crate) download: Option<fn(&str, &str)>,
+    /// The window is narrower than [`layout::NARROW`]: controls at the bottom, tiles stacked.
+    pub(crate) narrow: bool,
+    /// On a narrow window: whether the controls are shown (the top bar's "Controls" button).
+    pub(crate) controls_open: bool,
 }
 
 /// Named screen rectangles of widgets, published for the end-to-end tests.

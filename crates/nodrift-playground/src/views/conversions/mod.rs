@@ -1,5 +1,5 @@
 //! Conversions: type a quaternion, an axis-angle, Euler angles or a matrix and see all the
-//! others live, with the seed's equations in their correct form and the round-trip errors.
+//! others live, with the source note's equations in their correct form and the round-trip errors.
 //! Every conversion is a `nodrift` call.
 //!
 //! - `mod.rs` (here): the state, the input side and the URL;
@@ -9,11 +9,14 @@
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Quat, Vec3};
 
-use crate::input::{ERROR_COLOR, Limit, Notes, drag};
+use crate::input::{Limit, Notes, drag};
 use crate::route::{self, Params};
 use crate::view3d::Orbit;
-use crate::views::common::{deg, order_picker, rad};
-use crate::views::{View, ViewContext};
+use crate::views::common::{deg, error_text, order_picker, rad};
+use crate::views::{View, ViewContext, layout};
+
+/// What the view is about (`layout::Frame::about`).
+const ABOUT: &str = "One rotation, four ways to write it: a quaternion [x, y, z, w], an axis and an angle, three Euler angles in one of 24 orders, a 4x4 matrix (its 3x3 rotation part and a translation). Type or paste one on the left; nodrift computes the others, draws the rotation (the plane, and its axis in amber), and converts back to show each round trip's error. The equations are the source note's, with its typos corrected.";
 
 mod output;
 mod parse;
@@ -206,7 +209,11 @@ impl ConversionsView {
         self.notes.ui(ui);
         ui.horizontal_wrapped(|ui| {
             for m in Input::ALL {
-                let r = ui.selectable_label(self.mode == m, m.title());
+                let r = ui
+                    .selectable_label(self.mode == m, m.title())
+                    .on_hover_text(
+                        "Type the rotation in this form; the others are computed from it.",
+                    );
                 cx.widgets.mark(&format!("conv:mode-{}", m.key()), r.rect);
                 if r.clicked() && self.mode != m {
                     // The new input starts from the same rotation.
@@ -237,7 +244,8 @@ impl ConversionsView {
                         "|q| = {len:.6} (normalized by nodrift::quat::normalize)"
                     ))
                     .small(),
-                );
+                )
+                .on_hover_text("Only unit quaternions are rotations: a typed one of another length is divided by its length first. q and -q are the same rotation.");
             }
             Input::AxisAngle => {
                 ui.horizontal(|ui| {
@@ -313,10 +321,14 @@ impl ConversionsView {
         }
         // The core's refusal of what the fields hold, at the fields.
         if let Err(e) = self.rotation() {
-            ui.colored_label(ERROR_COLOR, format!("{}: {e}", parse::kind(&e)));
+            ui.colored_label(
+                crate::style::ERROR,
+                format!("{}: {}", parse::kind(&e), error_text(&e)),
+            );
         }
         ui.add_space(8.0);
-        ui.label(egui::RichText::new("or paste numbers (Enter):").small());
+        ui.label(egui::RichText::new("or paste numbers (Enter):").small())
+            .on_hover_text("3 numbers: Euler angles in degrees, in the order above; 4: a quaternion x, y, z, w; 9 or 16: a 3x3 or 4x4 matrix, column by column as WebGL and three.js store it. Commas, spaces, brackets and semicolons all separate.");
         let r = ui.add(
             egui::TextEdit::singleline(&mut self.paste)
                 .hint_text("0.1, 0.2, 0.3, 0.927  or 9 / 16 column-major")
@@ -328,7 +340,7 @@ impl ConversionsView {
             changed = true;
         }
         if let Some(e) = &self.paste_error {
-            ui.colored_label(ERROR_COLOR, format!("refused: {e}"));
+            ui.colored_label(crate::style::ERROR, format!("refused: {e}"));
         }
         if changed && let Ok(q) = self.rotation() {
             self.fill_from(q);
@@ -339,7 +351,8 @@ impl ConversionsView {
     }
 
     fn equations(&self, ui: &mut egui::Ui) {
-        ui.label(egui::RichText::new("The seed's equations, corrected").strong());
+        ui.label(egui::RichText::new("The source note's equations, corrected").strong())
+            .on_hover_text("The note nodrift started from gives the quaternion formulas as Eq. 4-6 and Table 1; two of them have typos, fixed here.");
         let mono = |ui: &mut egui::Ui, s: &str| {
             ui.label(egui::RichText::new(s).monospace().size(12.0));
         };
@@ -354,13 +367,13 @@ impl ConversionsView {
             "Eq. 6   row vectors, v' = v M:\n | 1-2y²-2z²   2xy+2wz    2xz-2wy  |\n | 2xy-2wz    1-2x²-2z²   2yz+2wx  |\n | 2xz+2wy    2yz-2wx    1-2x²-2y² |",
         );
         ui.label(
-            egui::RichText::new("The seed prints entry (0,1) as 2yz + 2wx and entry (1,2) as 2yz - 2wx: typos. nodrift::quat::to_mat3 returns the transpose of this, for column vectors (M v), shown on the right.")
+            egui::RichText::new("The note prints entry (0,1) as 2yz + 2wx and entry (1,2) as 2yz - 2wx: typos. nodrift::quat::to_mat3 returns the transpose of this, for column vectors (M v), shown with the results.")
                 .small()
-                .color(egui::Color32::from_rgb(255, 200, 110)),
+                .color(crate::style::NOTE),
         );
         mono(ui, "Table 1  q q' = [w w' - v·v',  v×v' + w v' + w' v]");
-        ui.label(egui::RichText::new("The seed prints the vector part as v×v' + ww' + w'v: the first w multiplies v', not w'.").small().color(egui::Color32::from_rgb(255, 200, 110)));
-        ui.label(egui::RichText::new("The seed writes quaternions [w, x, y, z]; nodrift arrays are [x, y, z, w] (glam, three.js, gl-matrix).").small().weak());
+        ui.label(egui::RichText::new("The note prints the vector part as v×v' + ww' + w'v: the first w multiplies v', not w'.").small().color(crate::style::NOTE));
+        ui.label(egui::RichText::new("The note writes quaternions [w, x, y, z]; nodrift arrays are [x, y, z, w] (glam, three.js, gl-matrix).").small().weak());
     }
 }
 
@@ -475,14 +488,19 @@ impl View for ConversionsView {
         if let Ok(q) = self.rotation() {
             self.last_valid = q;
         }
-        egui::Panel::left("conv_input")
-            .default_size(360.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui, cx));
-            });
-        egui::CentralPanel::no_frame().show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| self.output_ui(ui, cx));
-        });
+        let frame = layout::Frame {
+            id: "conv",
+            width: 360.0,
+            about: ABOUT,
+        };
+        layout::show(
+            ui,
+            cx,
+            self,
+            &frame,
+            |v, ui, cx| v.input_ui(ui, cx),
+            |v, ui, cx| v.output_ui(ui, cx),
+        );
         false
     }
 }

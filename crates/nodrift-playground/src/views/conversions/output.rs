@@ -8,12 +8,12 @@ use nodrift::glam::{Mat3, Mat4, Vec3};
 
 use super::parse::{Matrix, kind};
 use super::{ConversionsView, Input};
-use crate::input::{ERROR_COLOR, format_f32};
+use crate::input::format_f32;
 use crate::scene::{Scene, Shading, StaticMesh};
 use crate::view3d::{caption, colors, viewport};
-use crate::views::ViewContext;
 use crate::views::clipboard::copy_button;
-use crate::views::common::{deg, header_row, order_picker, rot4, sci};
+use crate::views::common::{deg, error_text, header_row, order_picker, rot4, sci};
+use crate::views::{ViewContext, layout};
 
 /// `[a, b, c]` at full precision.
 pub(super) fn list(values: &[f32]) -> String {
@@ -57,7 +57,7 @@ impl ConversionsView {
             Ok(q) => (q, false),
             Err(e) => {
                 ui.colored_label(
-                    ERROR_COLOR,
+                    crate::style::ERROR,
                     format!(
                         "stale: the input is {} (see the input side); showing the last valid rotation",
                         kind(&e)
@@ -68,7 +68,9 @@ impl ConversionsView {
             }
         };
         let translation = (self.mode == Input::Matrix).then_some(self.matrix.translation);
-        ui.columns(2, |cols| {
+        // Side by side, or on a narrow screen one column: the view, then the readouts.
+        let columns = layout::columns(ui.available_width(), 2, 300.0).0;
+        ui.columns(columns, |cols| {
             let ui = &mut cols[0];
             let size = egui::vec2(ui.available_width(), (ui.available_width() * 0.8).min(420.0));
             let (rect, response) = viewport(ui, size);
@@ -93,7 +95,7 @@ impl ConversionsView {
                 egui::Color32::from_gray(220),
             );
 
-            let ui = &mut cols[1];
+            let ui = &mut cols[cols.len() - 1];
             heading(ui, cx, "Quaternion [x, y, z, w]", "conv:copy-quat", &|| list(&q.to_array()));
             ui.monospace(format!("[{:+.6}, {:+.6}, {:+.6}, {:+.6}]", q.x, q.y, q.z, q.w));
             ui.add_space(4.0);
@@ -114,7 +116,7 @@ impl ConversionsView {
                     ));
                 }
                 Err(e) => {
-                    ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+                    ui.colored_label(crate::style::ERROR, error_text(&e));
                 }
             }
             ui.add_space(4.0);
@@ -144,7 +146,7 @@ impl ConversionsView {
                     ));
                 }
                 Err(e) => {
-                    ui.colored_label(egui::Color32::LIGHT_RED, e.to_string());
+                    ui.colored_label(crate::style::ERROR, error_text(&e));
                 }
             }
             if euler::is_gimbal_locked(self.order, q) {
@@ -211,7 +213,7 @@ impl ConversionsView {
                     ui.label(name);
                     match r.and_then(|back| nodrift::quat::angle_between(q, back)) {
                         Ok(err) => ui.monospace(format!("{} rad", sci(f64::from(err)))),
-                        Err(e) => ui.colored_label(egui::Color32::LIGHT_RED, e.to_string()),
+                        Err(e) => ui.colored_label(crate::style::ERROR, error_text(&e)),
                     };
                     ui.end_row();
                 }

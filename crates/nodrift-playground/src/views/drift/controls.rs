@@ -5,7 +5,7 @@ use nodrift::drift::{self, RotationSource, human_duration};
 use nodrift::glam::Vec3;
 
 use super::{AXIS, DEG, DriftView, SCALE, Speed, fmt_int};
-use crate::input::{ERROR_COLOR, drag};
+use crate::input::drag;
 // `View` for `frames_simulated`.
 use crate::views::{View as _, ViewContext};
 
@@ -13,7 +13,7 @@ impl DriftView {
     /// The whole panel.
     pub(super) fn controls(&mut self, ui: &mut egui::Ui, cx: &mut ViewContext<'_>) {
         ui.heading("Matrix drift");
-        ui.label("Every frame each strategy sets the rotation of its own 4x4 pose. The naive one reads the scale back from the matrix, so f32 rounding feeds on itself.");
+        ui.label("Every frame each strategy sets the rotation of its own scaled 4x4 pose. The naive one reads the scale back from the matrix, so f32 rounding feeds on itself.");
         ui.add_space(6.0);
         self.notes.ui(ui);
         let mut changed = self.run_controls(ui, cx);
@@ -36,7 +36,13 @@ impl DriftView {
         let mut changed = false;
         ui.horizontal(|ui| {
             let playing = self.speed != Speed::Paused;
-            let r = ui.button(if playing { "Pause" } else { "Run" });
+            // One width for both labels: "Reset" stays where it is.
+            let r = ui
+                .add(
+                    egui::Button::new(if playing { "Pause" } else { "Run" })
+                        .min_size(egui::vec2(56.0, 0.0)),
+                )
+                .on_hover_text("Run or pause the simulation (key: space).");
             cx.widgets.mark("drift:play", r.rect);
             if r.clicked() {
                 self.speed = if playing {
@@ -45,20 +51,23 @@ impl DriftView {
                     Speed::Hundred
                 };
             }
-            let r = ui.button("Reset");
+            let r = ui
+                .button("Reset")
+                .on_hover_text("Start again at frame 0 with the same parameters (key: R).");
             cx.widgets.mark("drift:reset", r.rect);
             if r.clicked() {
                 changed = true;
             }
         });
         ui.horizontal_wrapped(|ui| {
-            ui.label("speed");
+            ui.label("speed")
+                .on_hover_text("Simulated frames per displayed frame: ×1 is real time at 60 Hz.");
             for s in Speed::ALL.into_iter().skip(1) {
                 ui.selectable_value(&mut self.speed, s, s.label());
             }
         });
         ui.horizontal(|ui| {
-            ui.label("fast-forward");
+            ui.label("fast-forward").on_hover_text("Simulate that many more frames as fast as the machine can, a chunk per displayed frame (key F: one million).");
             for (label, n, key) in [
                 ("+100k", 100_000, "drift:ff100k"),
                 ("+1M", 1_000_000, "drift:ff1m"),
@@ -72,34 +81,47 @@ impl DriftView {
                 }
             }
         });
-        if let Some((start, target)) = self.fast_forward {
-            let done = self.frames_simulated().saturating_sub(start);
-            let frac = done as f32 / (target - start).max(1) as f32;
+        // The progress row keeps its place while no fast-forward runs, so nothing under it
+        // moves when one starts.
+        let (done, total) = self.fast_forward.map_or((0, 1), |(start, target)| {
+            (
+                self.frames_simulated().saturating_sub(start),
+                (target - start).max(1),
+            )
+        });
+        ui.scope(|ui| {
+            if self.fast_forward.is_none() {
+                ui.set_invisible();
+            }
             ui.horizontal(|ui| {
                 let r = ui.add(
-                    egui::ProgressBar::new(frac)
+                    egui::ProgressBar::new(done as f32 / total as f32)
                         .desired_width(200.0)
-                        .text(format!(
-                            "{} / {} frames",
-                            fmt_int(done),
-                            fmt_int(target - start)
-                        )),
+                        .text(format!("{} / {} frames", fmt_int(done), fmt_int(total))),
                 );
-                cx.widgets.mark("drift:progress", r.rect);
+                if self.fast_forward.is_some() {
+                    cx.widgets.mark("drift:progress", r.rect);
+                }
                 if ui.button("stop").clicked() {
                     self.fast_forward = None;
                 }
             });
-        }
+        });
+        let running = self.speed != Speed::Paused || self.fast_forward.is_some();
+        let rate = match (running, self.rate.rate()) {
+            (false, _) => "paused".to_owned(),
+            (true, None) => "measuring speed".to_owned(),
+            (true, Some(r)) => format!("{:.2} M frames/s", r / 1e6),
+        };
         ui.label(
             egui::RichText::new(format!(
-                "{} frames simulated · {:.2} M frames/s",
+                "{} frames simulated · {rate}",
                 fmt_int(self.frames_simulated()),
-                self.sim_rate / 1e6
             ))
             .monospace()
             .small(),
-        );
+        )
+        .on_hover_text("How fast this machine runs the five strategies, measured over at least 2 ms of stepping (one chunk is shorter than the browser's clock resolution).");
         ui.label(
             egui::RichText::new(format!(
                 "= {} at 60 Hz",
@@ -122,9 +144,12 @@ impl DriftView {
             .num_columns(2)
             .spacing([8.0, 6.0])
             .show(ui, |ui| {
-                ui.label("scale");
+                ui.label("scale").on_hover_text("The objects' scale. Drift is relative: its size hardly matters, but a non-uniform scale drifts differently per axis.");
                 ui.vertical(|ui| {
-                    changed |= ui.checkbox(&mut self.uniform, "uniform").changed();
+                    changed |= ui
+                        .checkbox(&mut self.uniform, "uniform")
+                        .on_hover_text("One scale for x, y and z; off: three.")
+                        .changed();
                     if self.uniform {
                         let mut s = self.params.scale.x;
                         let r = ui.add(SCALE.slider(&mut s).logarithmic(true));
@@ -145,13 +170,13 @@ impl DriftView {
                 });
                 ui.end_row();
 
-                ui.label("turn per frame");
+                ui.label("turn per frame").on_hover_text("The rotation added every frame, about the axis below.");
                 let r = ui.add(DEG.slider(&mut self.deg).logarithmic(true).suffix("°"));
                 cx.widgets.mark("drift:deg", r.rect);
                 changed |= r.changed();
                 ui.end_row();
 
-                ui.label("axis");
+                ui.label("axis").on_hover_text("The axis of the turn (any length: it is normalized).");
                 ui.vertical(|ui| {
                     ui.horizontal(|ui| {
                         for c in 0..3 {
@@ -176,12 +201,12 @@ impl DriftView {
                     // The core's refusal (a zero axis is the only one the limits let
                     // through), at the field.
                     if let Some(e) = &self.error {
-                        ui.colored_label(ERROR_COLOR, format!("nodrift: {e}"));
+                        ui.colored_label(crate::style::ERROR, format!("nodrift: {e}"));
                     }
                 });
                 ui.end_row();
 
-                ui.label("rotation source");
+                ui.label("rotation source").on_hover_text("How each frame's rotation is made before it is set. It changes how fast the naive path drifts, not whether it does.");
                 ui.vertical(|ui| {
                     let sources = [
                         (
@@ -197,7 +222,7 @@ impl DriftView {
                         (
                             RotationSource::IncrementalProduct,
                             "incremental product q·Δq",
-                            None,
+                            Some("The last frame's rotation times one small step, renormalized: what an animation that accumulates does"),
                         ),
                     ];
                     for (source, label, hover) in sources {
@@ -210,12 +235,14 @@ impl DriftView {
                 });
                 ui.end_row();
 
-                ui.label("quantize grid");
+                let grid_help = "The quantized-scale strategy rounds the scale it reads back to a multiple of this step, so a drift smaller than half a step is undone every frame. A coarse grid also rounds the scales you can have.";
+                ui.label("quantize grid").on_hover_text(grid_help);
                 changed |= ui
                     .add(
                         egui::Slider::new(&mut self.grid_log2, super::GRID_LOG2)
                             .custom_formatter(|v, _| format!("1/{}", 1_u64 << (v as u32))),
                     )
+                    .on_hover_text(grid_help)
                     .changed();
                 ui.end_row();
             });
@@ -231,18 +258,20 @@ impl DriftView {
             &mut self.exaggerate,
             egui::RichText::new("Exaggerate (not f32!)")
                 .strong()
-                .color(egui::Color32::from_rgb(255, 200, 90)),
-        );
+                .color(crate::style::NOTE),
+        )
+        .on_hover_text("Round every matrix to fewer mantissa bits after each frame, so drift that takes f32 hours shows in seconds. A teaching aid: the numbers are then not f32's.");
         cx.widgets.mark("drift:exaggerate", r.rect);
         changed |= r.changed();
         ui.add_enabled_ui(self.exaggerate, |ui| {
             changed |= ui
                 .add(egui::Slider::new(&mut self.bits, super::BITS).text("mantissa bits"))
+                .on_hover_text("Bits kept after the leading 1: f32 keeps 23, f16 10, bfloat16 7. Fewer bits, faster drift.")
                 .changed();
         });
         ui.label(
             egui::RichText::new(format!(
-                "Rounds every matrix to {} mantissa bits after each frame (f32 has 23, f16 10, bf16 7), so the drift shows in seconds. The results then are NOT the seed's f32 numbers.",
+                "Rounds every matrix to {} mantissa bits after each frame (f32 has 23, f16 10, bf16 7), so the drift shows in seconds. The results then are NOT the f32 numbers of the note's table.",
                 self.bits
             ))
             .small()
