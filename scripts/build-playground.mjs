@@ -50,10 +50,13 @@ export const brotli = (bytes) => brotliCompressSync(bytes, {
 export const budget = { raw: 4_000_000, gzip: 1_500_000, firstVisit: 1_400_000 };
 /**
  * What `--check` (and so `npm test`) enforces for gzip until the budget is met: the size
- * measured when this was set (1.532 MB) plus 0.5%, so that growth fails instead of creeping.
+ * measured when this was set plus 0.5%, so that growth fails instead of creeping.
  * Lower it as the wasm shrinks; never raise it without saying why.
+ * Raised once, from 1.539 MB (1.532 MB measured), to 1.569 MB measured plus 0.5%: the fifth
+ * view (Large worlds, issue 11: 15 kB with the core's TransformTree) and issue 13's
+ * explanations, tooltips, input checks and exports (22 kB, most of it English text).
  */
-export const ceiling = { gzip: 1_539_000 };
+export const ceiling = { gzip: 1_577_000 };
 
 /**
  * Builds the playground; returns { raw, gzip } sizes in bytes of the final .wasm.
