@@ -114,15 +114,7 @@ pub(crate) fn drag(value: &mut f32, limit: Limit) -> egui::DragValue<'_> {
 ///
 /// [`InputError::NotANumber`] or [`InputError::NonFinite`].
 pub(crate) fn parse_f32(s: &str) -> Result<f32, InputError> {
-    let t = s.trim();
-    let v: f32 = t
-        .parse()
-        .map_err(|_| InputError::NotANumber(t.to_owned()))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(InputError::NonFinite(t.to_owned()))
-    }
+    parse_finite(s, f32::is_finite)
 }
 
 /// Parses one decimal number as f64; as [`parse_f32`].
@@ -131,11 +123,20 @@ pub(crate) fn parse_f32(s: &str) -> Result<f32, InputError> {
 ///
 /// [`InputError::NotANumber`] or [`InputError::NonFinite`].
 pub(crate) fn parse_f64(s: &str) -> Result<f64, InputError> {
+    parse_finite(s, f64::is_finite)
+}
+
+/// A number of type `T`, refused unless `finite` (a decimal beyond the type's range parses as
+/// an infinity).
+fn parse_finite<T: core::str::FromStr + Copy>(
+    s: &str,
+    finite: fn(T) -> bool,
+) -> Result<T, InputError> {
     let t = s.trim();
-    let v: f64 = t
+    let v: T = t
         .parse()
         .map_err(|_| InputError::NotANumber(t.to_owned()))?;
-    if v.is_finite() {
+    if finite(v) {
         Ok(v)
     } else {
         Err(InputError::NonFinite(t.to_owned()))
