@@ -115,10 +115,7 @@ impl PlaygroundApp {
     }
 
     fn current_route(&self) -> Route {
-        Route {
-            view: self.view().key().to_owned(),
-            params: self.view().params(),
-        }
+        self.view().route()
     }
     /// Keeps the URL hash and the app in step: an edited hash (or back/forward) is applied,
     /// and the app's state is written back (at most a few times a second).

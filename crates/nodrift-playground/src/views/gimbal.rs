@@ -658,11 +658,7 @@ mod tests {
                     v.angles
                 );
             }
-            let link = crate::route::Route {
-                view: "gimbal".into(),
-                params: v.params(),
-            }
-            .format();
+            let link = v.route().format();
             let mut w = GimbalView::default();
             w.apply(&crate::route::Route::parse(&link).params);
             assert_eq!(

@@ -598,11 +598,7 @@ mod tests {
                 v.keys
             );
             assert!(T.check(v.t).is_ok());
-            let link = crate::route::Route {
-                view: "interpolation".into(),
-                params: v.params(),
-            }
-            .format();
+            let link = v.route().format();
             // The widest key fits a field: no 39-digit numbers.
             assert!(
                 link.split(['?', '=', ',', '&']).all(|x| x.len() < 16),
@@ -616,11 +612,7 @@ mod tests {
                 "{link} reloads with notes {:?}",
                 w.notes
             );
-            let again = crate::route::Route {
-                view: "interpolation".into(),
-                params: w.params(),
-            }
-            .format();
+            let again = w.route().format();
             assert_eq!(again, link);
         }
         // A refused middle key: the keys before it, and a note.

@@ -5,7 +5,7 @@
 //! Adding a view: a module here that implements [`View`], one line in [`all`], and its
 //! characters in the font test (`fonts.rs`).
 
-use crate::route::Params;
+use crate::route::{Params, Route};
 use crate::scene::Scene;
 
 pub(crate) mod clipboard;
@@ -30,6 +30,14 @@ pub(crate) trait View {
 
     /// The parameters that bring a link back to the current state.
     fn params(&self) -> Params;
+
+    /// The link (`#key?params`) that brings back the current state.
+    fn route(&self) -> Route {
+        Route {
+            view: self.key().to_owned(),
+            params: self.params(),
+        }
+    }
 
     /// A few numbers describing the state, for the test hook's `state`.
     fn hook_state(&self) -> Vec<(&'static str, f64)>;

@@ -99,11 +99,7 @@ fn hostile_links_land_inside_the_limits_and_round_trip() {
     ] {
         let mut v = ConversionsView::default();
         v.apply(&crate::route::Route::parse(hash).params);
-        let link = crate::route::Route {
-            view: "conversions".into(),
-            params: v.params(),
-        }
-        .format();
+        let link = v.route().format();
         assert!(!link.contains("inf") && !link.contains("NaN"), "{link}");
         let mut w = ConversionsView::default();
         w.apply(&crate::route::Route::parse(&link).params);

@@ -557,11 +557,7 @@ mod tests {
                 BITS.contains(&v.bits) && GRID_LOG2.contains(&v.grid_log2),
                 "{hash}"
             );
-            let link = crate::route::Route {
-                view: "drift".into(),
-                params: v.params(),
-            }
-            .format();
+            let link = v.route().format();
             assert!(!link.contains("inf") && !link.contains("NaN"), "{link}");
             let mut w = DriftView::default();
             w.apply(&crate::route::Route::parse(&link).params);
@@ -570,11 +566,7 @@ mod tests {
                 (w.deg.to_bits(), w.uniform, w.exaggerate, w.bits),
                 (v.deg.to_bits(), v.uniform, v.exaggerate, v.bits)
             );
-            let again = crate::route::Route {
-                view: "drift".into(),
-                params: w.params(),
-            }
-            .format();
+            let again = w.route().format();
             assert_eq!(again, link);
         }
     }
@@ -603,11 +595,7 @@ mod tests {
                 .map(|x| x.1),
             Some(1.0)
         );
-        let link = crate::route::Route {
-            view: "drift".into(),
-            params: v.params(),
-        }
-        .format();
+        let link = v.route().format();
         assert!(link.contains("axis=0,0,0"), "{link}");
     }
 
