@@ -651,23 +651,23 @@ impl TransformTree {
         // The f32 matrices, when kept: written in the same pass, while the world is at hand.
         let mut cache = self
             .matrices_live
-            .then_some((&mut self.matrices, self.matrices_anchor.to_array()));
+            .then_some((&mut self.matrices, Anchor::new(self.matrices_anchor)));
         let mut acc = Vec4::ZERO;
-        let mut put = |id: usize, w: &World| {
+        let mut put = |id: usize, w: WorldLanes, world: &mut World| {
+            *world = w.to_world();
             if let Some((m, a)) = &mut cache
                 && let Some(Ok(c)) = m
                     .get_mut(16 * id..16 * id + 16)
                     .map(<&mut [f32; 16]>::try_from)
             {
-                acc += to_f32_matrix(w, *a, c);
+                acc += w.write_f32(a, c);
             }
         };
         if self.all_dirty {
             for (i, (&id, &p)) in self.id_at.iter().zip(&self.parent_at).enumerate() {
                 let (done, rest) = world.split_at_mut(i + 1);
                 let w = compose(&done[p as usize], id as usize, tr, ro, sc);
-                rest[0] = w;
-                put(id as usize, &w);
+                put(id as usize, w, &mut rest[0]);
             }
         } else {
             let flags = &mut self.flags[..=n];
@@ -679,8 +679,7 @@ impl TransformTree {
                     let (done, rest) = world.split_at_mut(i + 1);
                     let id = self.id_at[i] as usize;
                     let w = compose(&done[p], id, tr, ro, sc);
-                    rest[0] = w;
-                    put(id, &w);
+                    put(id, w, &mut rest[0]);
                 }
             }
         }
@@ -725,7 +724,7 @@ impl TransformTree {
             self.update();
         }
         if self.matrices_bad {
-            let a = anchor.to_array();
+            let a = Anchor::new(anchor);
             let mut acc = Vec4::ZERO;
             for (m, &s) in self.matrices.chunks_exact_mut(16).zip(&self.slot_of) {
                 let world = if s == NONE {
@@ -734,7 +733,7 @@ impl TransformTree {
                     self.world.get(s as usize + 1)
                 };
                 match (<&mut [f32; 16]>::try_from(m), world) {
-                    (Ok(m), Some(w)) => acc += to_f32_matrix(w, a, m),
+                    (Ok(m), Some(w)) => acc += to_f32_matrix(w, &a, m),
                     (Ok(m), None) => m.fill(0.0),
                     (Err(_), _) => {}
                 }
@@ -801,7 +800,7 @@ impl TransformTree {
         if !anchor.is_finite() {
             return Err(Error::NonFinite { arg: "anchor" });
         }
-        let a = anchor.to_array();
+        let a = Anchor::new(anchor);
         let mut acc = Vec4::ZERO;
         match ids {
             Some(ids) => {
@@ -819,7 +818,7 @@ impl TransformTree {
                 for (m, &id) in out.chunks_exact_mut(16).zip(ids) {
                     let s = self.slot_of[id as usize] as usize;
                     if let Ok(m) = <&mut [f32; 16]>::try_from(m) {
-                        acc += to_f32_matrix(&self.world[s + 1], a, m);
+                        acc += to_f32_matrix(&self.world[s + 1], &a, m);
                     }
                 }
             }
@@ -1049,10 +1048,81 @@ fn linear_part(w: &DAffine3) -> Mat4 {
     )
 }
 
+/// A world transform as [`compose`] leaves it: the x and y rows of each column side by side
+/// in two lanes, the z row apart; the columns of the 3x3, then the translation.
+#[derive(Clone, Copy)]
+struct WorldLanes {
+    xy: [F64x2; 4],
+    z: [f64; 4],
+}
+
+impl WorldLanes {
+    #[inline(always)]
+    fn load(w: &World) -> Self {
+        Self {
+            xy: core::array::from_fn(|j| F64x2::new(w[3 * j], w[3 * j + 1])),
+            z: [w[2], w[5], w[8], w[11]],
+        }
+    }
+
+    #[inline(always)]
+    fn to_world(self) -> World {
+        let [[x0, y0], [x1, y1], [x2, y2], [x3, y3]] = self.xy.map(F64x2::to_array);
+        let [z0, z1, z2, z3] = self.z;
+        [x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3]
+    }
+
+    /// Writes the transform as an `f32` column-major matrix relative to `anchor` (subtracted
+    /// in `f64`, then each value rounded once); returns four lanes that are all zero exactly
+    /// when every written value is finite (each value times zero, summed in columns:
+    /// independent lanes, no long chain of additions).
+    #[inline(always)]
+    fn write_f32(self, anchor: &Anchor, m: &mut [f32; 16]) -> Vec4 {
+        let Self {
+            xy: [xy0, xy1, xy2, xy3],
+            z: [z0, z1, z2, z3],
+        } = self;
+        let c0 = xy0.to_vec4(z0, 0.0);
+        let c1 = xy1.to_vec4(z1, 0.0);
+        let c2 = xy2.to_vec4(z2, 0.0);
+        let c3 = (xy3 - anchor.xy).to_vec4(z3 - anchor.z, 1.0);
+        m[0..4].copy_from_slice(&c0.to_array());
+        m[4..8].copy_from_slice(&c1.to_array());
+        m[8..12].copy_from_slice(&c2.to_array());
+        m[12..16].copy_from_slice(&c3.to_array());
+        (c0 * 0.0 + c1 * 0.0) + (c2 * 0.0 + c3 * 0.0)
+    }
+}
+
+/// A point subtracted from every world translation before rounding to `f32`, laid out like
+/// [`WorldLanes`].
+#[derive(Clone, Copy)]
+struct Anchor {
+    xy: F64x2,
+    z: f64,
+}
+
+impl Anchor {
+    #[inline]
+    fn new(a: DVec3) -> Self {
+        Self {
+            xy: F64x2::new(a.x, a.y),
+            z: a.z,
+        }
+    }
+}
+
+/// Writes `w` as an `f32` column-major matrix relative to `anchor` (see
+/// [`WorldLanes::write_f32`]).
+#[inline(always)]
+fn to_f32_matrix(w: &World, anchor: &Anchor, m: &mut [f32; 16]) -> Vec4 {
+    WorldLanes::load(w).write_f32(anchor, m)
+}
+
 /// The world transform of node `id` under the world `p`: `P * (T R S)`, in `f64`. The rotation
 /// is normalized on the way (the factor `2 / |q|^2`, no square root).
 #[inline(always)]
-fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> World {
+fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> WorldLanes {
     let t = &tr[3 * id..3 * id + 3];
     let q = &ro[4 * id..4 * id + 4];
     let s = &sc[3 * id..3 * id + 3];
@@ -1068,52 +1138,17 @@ fn compose(p: &World, id: usize, tr: &[f64], ro: &[f32], sc: &[f32]) -> World {
     let l: [[f64; 3]; 3] = core::array::from_fn(|j| r[j].map(|v| v * f64::from(s[j])));
     // `P * L` and `P * t`: rows x and y side by side in two lanes, row z alone; each entry
     // the same sum in the same order as one row at a time.
-    let xy = |k: usize| F64x2::new(p[k], p[k + 1]);
-    let (p0, p1, p2) = (xy(0), xy(3), xy(6));
+    let p = WorldLanes::load(p);
+    let [p0, p1, p2, p3] = p.xy;
     let row_xy =
         |c: [f64; 3]| p0 * F64x2::splat(c[0]) + p1 * F64x2::splat(c[1]) + p2 * F64x2::splat(c[2]);
-    let row_z = |c: [f64; 3]| p[2] * c[0] + p[5] * c[1] + p[8] * c[2];
+    let [pz0, pz1, pz2, pz3] = p.z;
+    let row_z = |c: [f64; 3]| pz0 * c[0] + pz1 * c[1] + pz2 * c[2];
     let t = [t[0], t[1], t[2]];
-    let [x0, y0] = row_xy(l[0]).to_array();
-    let [x1, y1] = row_xy(l[1]).to_array();
-    let [x2, y2] = row_xy(l[2]).to_array();
-    let [x3, y3] = (row_xy(t) + xy(9)).to_array();
-    [
-        x0,
-        y0,
-        row_z(l[0]),
-        x1,
-        y1,
-        row_z(l[1]),
-        x2,
-        y2,
-        row_z(l[2]),
-        x3,
-        y3,
-        row_z(t) + p[11],
-    ]
-}
-
-/// Writes `w` as an `f32` column-major matrix relative to `anchor`; returns four lanes that
-/// are all zero exactly when every written value is finite (each value times zero, summed in
-/// columns: independent lanes, no long chain of additions).
-#[inline(always)]
-#[allow(clippy::cast_possible_truncation)]
-fn to_f32_matrix(w: &World, anchor: [f64; 3], m: &mut [f32; 16]) -> Vec4 {
-    let c0 = Vec4::new(w[0] as f32, w[1] as f32, w[2] as f32, 0.0);
-    let c1 = Vec4::new(w[3] as f32, w[4] as f32, w[5] as f32, 0.0);
-    let c2 = Vec4::new(w[6] as f32, w[7] as f32, w[8] as f32, 0.0);
-    let c3 = Vec4::new(
-        (w[9] - anchor[0]) as f32,
-        (w[10] - anchor[1]) as f32,
-        (w[11] - anchor[2]) as f32,
-        1.0,
-    );
-    m[0..4].copy_from_slice(&c0.to_array());
-    m[4..8].copy_from_slice(&c1.to_array());
-    m[8..12].copy_from_slice(&c2.to_array());
-    m[12..16].copy_from_slice(&c3.to_array());
-    (c0 * 0.0 + c1 * 0.0) + (c2 * 0.0 + c3 * 0.0)
+    WorldLanes {
+        xy: [row_xy(l[0]), row_xy(l[1]), row_xy(l[2]), row_xy(t) + p3],
+        z: [row_z(l[0]), row_z(l[1]), row_z(l[2]), row_z(t) + pz3],
+    }
 }
 
 #[cfg(test)]

@@ -4,7 +4,9 @@
 //! As with [`F32x4`](super::lanes::F32x4), only operations that round exactly once are
 //! offered, so both backends give the same bits as the scalar formula in the same order.
 
-use core::ops::{Add, Mul};
+use core::ops::{Add, Mul, Sub};
+
+use glam::Vec4;
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 use core::arch::wasm32 as w;
@@ -63,6 +65,26 @@ impl F64x2 {
             self.0
         }
     }
+
+    /// `[x, y, z, w]` in `f32` from the lanes `[x, y]` and `z`, each rounded once (as `as f32`
+    /// does), and `last`.
+    #[inline(always)]
+    #[must_use]
+    #[allow(clippy::cast_possible_truncation)]
+    pub(crate) fn to_vec4(self, z: f64, last: f32) -> Vec4 {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            let xy = w::f32x4_demote_f64x2_zero(self.0);
+            Vec4::from(w::f32x4_replace_lane::<3>(
+                w::f32x4_replace_lane::<2>(xy, z as f32),
+                last,
+            ))
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            Vec4::new(self.0[0] as f32, self.0[1] as f32, z as f32, last)
+        }
+    }
 }
 
 impl Add for F64x2 {
@@ -91,6 +113,21 @@ impl Mul for F64x2 {
         #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
         {
             Self([self.0[0] * o.0[0], self.0[1] * o.0[1]])
+        }
+    }
+}
+
+impl Sub for F64x2 {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        {
+            Self(w::f64x2_sub(self.0, o.0))
+        }
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        {
+            Self([self.0[0] - o.0[0], self.0[1] - o.0[1]])
         }
     }
 }
