@@ -196,20 +196,32 @@ export function countPassed(out) {
 }
 
 /**
- * `wasm-pack test` of `crate` in headless Chromium, with `rustflags` added to RUSTFLAGS (in a
- * target folder of its own when they change anything, so that the other builds keep theirs).
- * Fails unless tests really ran there; returns how many passed.
+ * The tests of package `crate` compiled to wasm32 and run in headless Chromium by
+ * `wasm-bindgen-test-runner` (installed with wasm-bindgen-cli, at the crate's pinned version),
+ * with `rustflags` added to RUSTFLAGS (in a target folder of its own when they change anything,
+ * so that the other builds keep theirs). The runner reads the package's `webdriver.json` for
+ * Chromium's path and flags. Fails unless tests really ran there; returns how many passed.
+ *
+ * This is what `wasm-pack test --headless --chrome` does (it sets the same variables), without
+ * installing wasm-pack (2.5 minutes of compiling on a fresh machine) and without its extra
+ * `cargo build` before the tests.
  */
 export async function browserTests(crate, { rustflags = "", targetSuffix = "" } = {}) {
-  const env = { ...process.env, WASM_BINDGEN_USE_BROWSER: "1", CHROMEDRIVER: chromedriver };
+  const env = {
+    ...process.env,
+    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: "wasm-bindgen-test-runner",
+    WASM_BINDGEN_TEST_ONLY_WEB: "1",
+    WASM_BINDGEN_USE_BROWSER: "1",
+    CHROMEDRIVER: chromedriver,
+  };
+  delete env.NO_HEADLESS;
   if (rustflags) env.RUSTFLAGS = [process.env.RUSTFLAGS ?? "", rustflags].join(" ").trim();
   if (targetSuffix) env.CARGO_TARGET_DIR = join(cargoTargetDir(), targetSuffix);
-  const out = await runTee("wasm-pack", [
-    "test", "--headless", "--chrome", "--chromedriver", chromedriver, "--mode", "no-install", crate,
-  ], { env });
-  // Without run_in_browser the runner would pick Node, skip everything and still exit 0.
+  const out = await runTee("cargo", ["test", "-p", crate, "--target", "wasm32-unknown-unknown"], { env });
+  // Without a browser the runner would pick Node, skip everything and still exit 0.
   const ran = [...out.matchAll(/test result: ok\. (\d+) passed/g)].reduce((n, m) => n + Number(m[1]), 0);
   if (ran === 0) fail(`no test ran in the browser for ${crate}`);
+  if (!out.includes("Running headless tests in Chrome")) fail(`the tests of ${crate} did not run in Chromium`);
   console.log(`browser: ${ran} tests passed in headless Chromium for ${crate}${rustflags ? ` (${rustflags})` : ""}`);
   return ran;
 }

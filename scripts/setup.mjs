@@ -8,7 +8,6 @@ import { join } from "node:path";
 import { chromedriver, chromium, fail, pinnedWasmBindgen, playgroundToolchain, probe, root, run } from "./lib.mjs";
 
 const wantBrowser = !process.argv.includes("--no-browser");
-const wantPack = !process.argv.includes("--no-wasm-pack");
 const started = Date.now();
 
 function install(what, cmd, args) {
@@ -36,15 +35,16 @@ const wantBindgen = pinnedWasmBindgen();
 const haveBindgen = probe("wasm-bindgen", ["--version"]);
 if (haveBindgen !== `wasm-bindgen ${wantBindgen}`) {
   // No --locked: one of its locked dependency versions is not served by the registry here.
+  // No default features: they are a TLS stack (rustls on aws-lc, a C build) that only the test
+  // runner's downloads use; it talks to the local ChromeDriver over plain HTTP. A minute less
+  // of compiling on a fresh machine.
   install(`wasm-bindgen-cli ${wantBindgen} (found: ${haveBindgen ?? "none"})`, "cargo", [
-    "install", "wasm-bindgen-cli", "--version", wantBindgen, "--force",
+    "install", "wasm-bindgen-cli", "--version", wantBindgen, "--no-default-features", "--force",
   ]);
 }
 
-// 3. wasm-pack, from crates (the npm package downloads a binary and fails here).
-if (wantPack && probe("wasm-pack", ["--version"]) === null) {
-  install("wasm-pack", "cargo", ["install", "wasm-pack"]);
-}
+// 3. (No wasm-pack: the browser tests run `cargo test` with wasm-bindgen-cli's test runner, as
+// wasm-pack does; see browserTests in lib.mjs.)
 
 // 4. Chromium and its driver, for the browser tests.
 if (wantBrowser && !(existsSync(chromium) && existsSync(chromedriver))) {

@@ -5,7 +5,7 @@ import { root, run } from "./lib.mjs";
 import { buildPlayground } from "./build-playground.mjs";
 import { serve } from "./serve.mjs";
 
-run("node", ["scripts/setup.mjs", "--no-browser", "--no-wasm-pack"]);
+run("node", ["scripts/setup.mjs", "--no-browser"]);
 buildPlayground();
 const port = Number(process.env.PORT ?? 8080);
 const { url } = await serve(join(root, "web"), port).catch((e) => {

@@ -14,6 +14,10 @@ import { buildPlayground, servedWasm } from "./build-playground.mjs";
 import { serve } from "./serve.mjs";
 
 const args = process.argv.slice(2);
+// The page size of a test that does not ask for one (`viewport` in its entry): small, since
+// software WebGL's cost per frame grows with the pixels (960x600 is above the 900 px width where
+// the controls move below the views).
+const VIEWPORT = { width: 960, height: 600 };
 const filter = args.find((a) => !a.startsWith("--"));
 if (!args.includes("--no-build")) buildPlayground({ check: true });
 if (!servedWasm()) fail("web/pkg has no build: run without --no-build");
@@ -46,7 +50,7 @@ for (const t of tests) {
       const panic = await page.evaluate(() => (typeof window.__nodriftPanic === "function" ? window.__nodriftPanic() : null));
       if (panic) throw new Error(`panic: ${panic}`);
       if (problems.length) throw new Error(`errors in the page:\n    ${problems.join("\n    ")}`);
-    }, { viewport: { width: 1400, height: 900 } });
+    }, { viewport: t.viewport ?? VIEWPORT });
     passed++;
     console.log(`  ok    ${t.name} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
   } catch (e) {

@@ -6,7 +6,7 @@ import { assert, clickWidget, frames, hook, open, waitHook } from "./helpers.mjs
 
 export const tests = [];
 const f32 = Math.fround;
-const test = (name, fn) => tests.push({ name, fn });
+const test = (name, fn, options = {}) => tests.push({ name, fn, ...options });
 
 /** The state keys that say what each view shows (what a reload must give back). */
 const KEYS = {
@@ -56,7 +56,8 @@ function pick(state, keys) {
 /** A fresh load of `hash` (not a same-document navigation): its state and canonical hash. */
 async function freshLoad(page, url, hash) {
   await page.goto("about:blank");
-  await open(page, `${url}${hash}`);
+  // Two frames: the state comes from the link before the first; settledHash waits for the rest.
+  await open(page, `${url}${hash}`, { minFrames: 2 });
   const view = hash.slice(1).split("?")[0];
   const canonical = await settledHash(page, `#${view}`);
   return { canonical, state: pick((await hook(page)).state, KEYS[view]), full: (await hook(page)).state };
@@ -204,4 +205,4 @@ test("export: copy buttons write full precision to the clipboard; copy link; CSV
   await clickWidget(page, "drift:copy-curves");
   h = await waitHook(page, (x) => x.lastCopy?.startsWith("strategy,"), { what: "CSV copied" });
   assert((await clipboard()).startsWith("strategy,frame"), "clipboard has the CSV");
-});
+}, { viewport: { width: 1400, height: 900 } });

@@ -13,7 +13,9 @@ const VIEW = {
 };
 
 export const tests = [];
-const test = (name, fn) => tests.push({ name, fn });
+const test = (name, fn, options = {}) => tests.push({ name, fn, ...options });
+/** For tests that need the wide layout with everything in view (the default page is smaller). */
+const WIDE = { viewport: { width: 1400, height: 900 } };
 
 for (const tab of TABS) {
   test(`#${tab} loads, draws 3D and UI, no errors`, async ({ page, url }) => {
@@ -32,7 +34,7 @@ for (const tab of TABS) {
     assert(view.colors > 40 && view.nonDominant > 0.04, `3D viewport looks empty: ${JSON.stringify(view)}`);
     const title = await page.evaluate(() => document.getElementById("status").classList.contains("hidden"));
     assert(title, "loading overlay still visible");
-  });
+  }, tab === "worlds" ? WIDE : {});
 }
 
 test("key press 1-4 switches tabs and the URL hash follows", async ({ page, url }) => {
@@ -94,7 +96,7 @@ test("gimbal: dragging the arcball turns the quaternion", async ({ page, url }) 
   assert(Math.abs(dot) < 0.995, `quaternion barely moved: dot ${dot}`);
   const len = Math.hypot(after.ballX, after.ballY, after.ballZ, after.ballW);
   assert(Math.abs(len - 1) < 1e-5, `quaternion not unit: ${len}`);
-});
+}, WIDE);
 
 test("drift: the simulator runs; the naive path drifts, Trs stays exact", async ({ page, url }) => {
   await open(page, `${url}#drift?speed=10000`);
