@@ -43,10 +43,9 @@ if (haveBindgen !== `wasm-bindgen ${wantBindgen}`) {
   ]);
 }
 
-// 3. (No wasm-pack: the browser tests run `cargo test` with wasm-bindgen-cli's test runner, as
-// wasm-pack does; see browserTests in lib.mjs.)
+// (No wasm-pack: the Rust browser tests run through that test runner; see browserTests in lib.mjs.)
 
-// 4. Chromium and its driver, for the browser tests.
+// 3. Chromium and its driver, for the browser tests.
 if (wantBrowser && !(existsSync(chromium) && existsSync(chromedriver))) {
   const isRoot = process.getuid?.() === 0;
   if (isRoot && probe("apt-get", ["--version"]) !== null) {
@@ -62,7 +61,7 @@ if (wantBrowser && !(existsSync(chromium) && existsSync(chromedriver))) {
   }
 }
 
-// 5. npm dev dependencies (three, gl-matrix, vite, playwright-core, binaryen, typescript, sirv).
+// 4. npm dev dependencies (three, gl-matrix, vite, playwright-core, binaryen, typescript, sirv).
 const marker = join(root, "node_modules", ".package-lock.json");
 const lock = join(root, "package-lock.json");
 if (!existsSync(marker) || (existsSync(lock) && statSync(lock).mtimeMs > statSync(marker).mtimeMs)) {

@@ -2,6 +2,12 @@
 // (`window.__nodrift`), pixel statistics of screenshots (decoded in the page, no npm deps),
 // and clicking widgets at the positions the app publishes.
 
+/**
+ * The page size for a test that needs the whole wide layout in view (`WIDE` as the options of its
+ * entry); the others run on scripts/test-playground.mjs's smaller default.
+ */
+export const WIDE = { viewport: { width: 1400, height: 900 } };
+
 /** Loads `url` and waits until the app has drawn `minFrames` frames and the overlay is gone. */
 export async function open(page, url, { minFrames = 6, timeout = 60_000 } = {}) {
   await page.goto(url);

@@ -2,7 +2,7 @@
 // values end inside the widgets' limits and write links that reload to the same state; a link
 // opened on an open page gives what a fresh load gives; copy buttons and CSV downloads.
 import { readFileSync } from "node:fs";
-import { assert, clickWidget, frames, hook, open, waitHook } from "./helpers.mjs";
+import { WIDE, assert, clickWidget, frames, hook, open, waitHook } from "./helpers.mjs";
 
 export const tests = [];
 const f32 = Math.fround;
@@ -64,9 +64,7 @@ async function freshLoad(page, url, hash) {
 }
 
 test("input: hostile links land inside the widgets' limits and write links that reload the same", async ({ page, url }) => {
-  // 30 fresh loads: a smaller canvas (still the wide layout) halves the software-rendered
-  // frames' cost, and the state does not depend on it.
-  await page.setViewportSize({ width: 960, height: 600 });
+  // 30 fresh loads, on the default page size (the state does not depend on it).
   for (const [hash, inside] of HOSTILE) {
     const first = await freshLoad(page, url, hash);
     assert(inside(first.full), `${hash}: state outside the limits: ${JSON.stringify(first.full)}`);
@@ -205,4 +203,4 @@ test("export: copy buttons write full precision to the clipboard; copy link; CSV
   await clickWidget(page, "drift:copy-curves");
   h = await waitHook(page, (x) => x.lastCopy?.startsWith("strategy,"), { what: "CSV copied" });
   assert((await clipboard()).startsWith("strategy,frame"), "clipboard has the CSV");
-}, { viewport: { width: 1400, height: 900 } });
+}, WIDE);

@@ -1,6 +1,6 @@
 // Browser end-to-end tests of the playground, run by scripts/test-playground.mjs.
 // Each test gets a fresh page; any console error or uncaught page error fails it.
-import { assert, clickWidget, frames, hook, open, pixelStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
+import { WIDE, assert, clickWidget, frames, hook, open, pixelStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
 
 const TABS = ["drift", "gimbal", "interpolation", "conversions", "worlds"];
 /** The main 3D viewport of each tab (a rectangle the app publishes). */
@@ -14,8 +14,6 @@ const VIEW = {
 
 export const tests = [];
 const test = (name, fn, options = {}) => tests.push({ name, fn, ...options });
-/** For tests that need the wide layout with everything in view (the default page is smaller). */
-const WIDE = { viewport: { width: 1400, height: 900 } };
 
 for (const tab of TABS) {
   test(`#${tab} loads, draws 3D and UI, no errors`, async ({ page, url }) => {

@@ -1,5 +1,5 @@
 //! The accuracy targets of DESIGN.md, measured against the f64 reference in `reference/`.
-//! The same bodies run natively (`cargo test`) and in headless Chromium (`wasm-pack test`).
+//! The same bodies run natively (`cargo test`) and in headless Chromium (`npm test`: `cargo test --target wasm32-unknown-unknown` with wasm-bindgen-test-runner).
 #![allow(missing_docs)]
 
 #[cfg(target_family = "wasm")]

@@ -87,47 +87,26 @@ impl F64x2 {
     }
 }
 
-impl Add for F64x2 {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, o: Self) -> Self {
-        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        {
-            Self(w::f64x2_add(self.0, o.0))
+/// `impl $Op for F64x2`: lane-wise, one SIMD128 instruction or the same scalar operation.
+macro_rules! lane_op {
+    ($Op:ident, $op:ident, $simd:ident, $scalar:tt) => {
+        impl $Op for F64x2 {
+            type Output = Self;
+            #[inline(always)]
+            fn $op(self, o: Self) -> Self {
+                #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+                {
+                    Self(w::$simd(self.0, o.0))
+                }
+                #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+                {
+                    Self([self.0[0] $scalar o.0[0], self.0[1] $scalar o.0[1]])
+                }
+            }
         }
-        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-        {
-            Self([self.0[0] + o.0[0], self.0[1] + o.0[1]])
-        }
-    }
+    };
 }
 
-impl Mul for F64x2 {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, o: Self) -> Self {
-        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        {
-            Self(w::f64x2_mul(self.0, o.0))
-        }
-        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-        {
-            Self([self.0[0] * o.0[0], self.0[1] * o.0[1]])
-        }
-    }
-}
-
-impl Sub for F64x2 {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, o: Self) -> Self {
-        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        {
-            Self(w::f64x2_sub(self.0, o.0))
-        }
-        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-        {
-            Self([self.0[0] - o.0[0], self.0[1] - o.0[1]])
-        }
-    }
-}
+lane_op!(Add, add, f64x2_add, +);
+lane_op!(Sub, sub, f64x2_sub, -);
+lane_op!(Mul, mul, f64x2_mul, *);
