@@ -1,6 +1,6 @@
 // Small helpers shared by the build, test and start scripts. No npm dependencies here:
 // these run before `npm install` has happened.
-import { spawnSync } from "node:child_process";
+import { spawn, spawnSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
 import { homedir } from "node:os";
 import { delimiter, dirname, isAbsolute, join } from "node:path";
@@ -123,8 +123,7 @@ export const chromiumArgs = [
 ];
 
 /** Runs a command, streaming its output live and also returning it; exits when it fails. */
-export async function runTee(cmd, args, options = {}) {
-  const { spawn } = await import("node:child_process");
+export function runTee(cmd, args, options = {}) {
   const shown = [cmd, ...args].join(" ");
   console.log(`\n$ ${shown}`);
   const started = Date.now();
@@ -149,10 +148,10 @@ export async function runTee(cmd, args, options = {}) {
 /**
  * Starts a command in the background, its output kept instead of shown; resolves to that
  * output when it succeeds. When it fails, its output is printed and the process exits at once
- * (the foreground steps do not run on for nothing).
+ * (the foreground steps do not run on for nothing). It starts before this returns, so it
+ * runs beside the next `run` even though that one blocks this process's event loop.
  */
-export async function runInBackground(cmd, args, options = {}) {
-  const { spawn } = await import("node:child_process");
+export function runInBackground(cmd, args, options = {}) {
   const shown = [cmd, ...args].join(" ");
   console.log(`\n$ ${shown} (in the background; its output follows when it is needed)`);
   const started = Date.now();
@@ -196,17 +195,17 @@ export function countPassed(out) {
 }
 
 /**
- * The tests of package `crate` compiled to wasm32 and run in headless Chromium by
- * `wasm-bindgen-test-runner` (installed with wasm-bindgen-cli, at the crate's pinned version),
- * with `rustflags` added to RUSTFLAGS (in a target folder of its own when they change anything,
- * so that the other builds keep theirs). The runner reads the package's `webdriver.json` for
- * Chromium's path and flags. Fails unless tests really ran there; returns how many passed.
+ * The tests of package `crate` compiled to wasm32 (with SIMD128, as .cargo/config.toml builds
+ * every wasm target) and run in headless Chromium by `wasm-bindgen-test-runner` (installed with
+ * wasm-bindgen-cli, at the crate's pinned version). The runner reads the package's
+ * `webdriver.json` for Chromium's path and flags. Fails unless tests really ran there; returns
+ * how many passed.
  *
  * This is what `wasm-pack test --headless --chrome` does (it sets the same variables), without
  * installing wasm-pack (2.5 minutes of compiling on a fresh machine) and without its extra
  * `cargo build` before the tests.
  */
-export async function browserTests(crate, { rustflags = "", targetSuffix = "" } = {}) {
+export async function browserTests(crate) {
   const env = {
     ...process.env,
     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: "wasm-bindgen-test-runner",
@@ -215,14 +214,12 @@ export async function browserTests(crate, { rustflags = "", targetSuffix = "" } 
     CHROMEDRIVER: chromedriver,
   };
   delete env.NO_HEADLESS;
-  if (rustflags) env.RUSTFLAGS = [process.env.RUSTFLAGS ?? "", rustflags].join(" ").trim();
-  if (targetSuffix) env.CARGO_TARGET_DIR = join(cargoTargetDir(), targetSuffix);
   const out = await runTee("cargo", ["test", "-p", crate, "--target", "wasm32-unknown-unknown"], { env });
   // Without a browser the runner would pick Node, skip everything and still exit 0.
   const ran = [...out.matchAll(/test result: ok\. (\d+) passed/g)].reduce((n, m) => n + Number(m[1]), 0);
   if (ran === 0) fail(`no test ran in the browser for ${crate}`);
   if (!out.includes("Running headless tests in Chrome")) fail(`the tests of ${crate} did not run in Chromium`);
-  console.log(`browser: ${ran} tests passed in headless Chromium for ${crate}${rustflags ? ` (${rustflags})` : ""}`);
+  console.log(`browser: ${ran} tests passed in headless Chromium for ${crate}`);
   return ran;
 }
 

@@ -22,7 +22,7 @@ run("cargo", ["doc", "--workspace", "--no-deps", ...wasm], { env: { ...process.e
 // The core: unit, property, accuracy and doc tests natively (the scalar path of the batch
 // lanes), then the same bodies in Chromium with SIMD128, as the npm package is built.
 let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
-passed += await browserTests("nodrift", { rustflags: "-C target-feature=+simd128", targetSuffix: "browser-simd" });
+passed += await browserTests("nodrift");
 // The playground's unit tests (routes, gimbal rings, font coverage), natively.
 passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features", "--profile", "playground-test"]));
 

@@ -36,17 +36,15 @@ const HOSTILE = [
   ["#worlds?distance=31622.776601683792&paused=1", (s) => s.distance === 31622.776601683792],
 ];
 
-/** Waits until the app has written its canonical hash for `prefix` (it does within 0.3 s). */
+/**
+ * The canonical hash for `prefix`, once the app has written it: the hook carries `hash` only
+ * while the URL holds the canonical link of what is shown (a change is written within 0.3 s).
+ */
 async function settledHash(page, prefix) {
-  let last = null;
-  for (let i = 0; i < 40; i++) {
-    const h = await page.evaluate(() => location.hash);
-    if (h === last && h.startsWith(prefix)) return h;
-    last = h;
-    await frames(page, 2);
-    await page.waitForTimeout(200);
-  }
-  throw new Error(`hash did not settle: ${last}`);
+  const h = await waitHook(page, (x) => x.hash?.startsWith(prefix), { what: `the canonical ${prefix} hash written` });
+  const address = await page.evaluate(() => location.hash);
+  assert(address === h.hash, `the hook says ${h.hash} is written, the address has ${address}`);
+  return address;
 }
 
 function pick(state, keys) {

@@ -278,6 +278,7 @@ impl PlaygroundApp {
 
     fn publish(&self) {
         let state = self.view().hook_state();
+        let route = self.current_route().format();
         crate::platform::publish_hook(&crate::platform::Hook {
             tab: self.view().key(),
             frames: self.stats.frames,
@@ -290,6 +291,7 @@ impl PlaygroundApp {
             has_3d: self.has_3d,
             widgets: &self.widgets.0,
             copied: self.copied.as_deref(),
+            hash: (route == self.last_hash).then_some(route.as_str()),
             state: &state,
         });
     }

@@ -25,6 +25,10 @@ pub(crate) struct Hook<'a> {
     pub(crate) widgets: &'a [(String, egui::Rect)],
     /// The last text an export button copied.
     pub(crate) copied: Option<&'a str>,
+    /// The URL hash, when it is the canonical link of what is shown; `None` while the app
+    /// has not written that yet (a change waits up to 0.3 s), so a test waits for exactly this
+    /// instead of for the address to stop changing.
+    pub(crate) hash: Option<&'a str>,
     /// A few numbers describing the current view's state.
     pub(crate) state: &'a [(&'static str, f64)],
 }
@@ -112,6 +116,9 @@ mod imp {
         set(&obj, "widgets", widgets);
         if let Some(copied) = hook.copied {
             set(&obj, "lastCopy", copied);
+        }
+        if let Some(hash) = hook.hash {
+            set(&obj, "hash", hash);
         }
         let state = js_sys::Object::new();
         for (k, v) in hook.state {

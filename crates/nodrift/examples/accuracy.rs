@@ -5,7 +5,7 @@
 // It measures glam's lossy methods next to nodrift's, on purpose (see clippy.toml).
 #![allow(clippy::disallowed_methods)]
 
-#[path = "../tests/reference/mod.rs"]
+#[path = "../tests/suite/reference/mod.rs"]
 mod reference;
 
 use nodrift::euler::{self, EulerOrder};

@@ -2,15 +2,10 @@
 //! denormals and huge values. None may panic; each answers with a value or a clear error.
 #![allow(missing_docs)]
 
-#[cfg(target_family = "wasm")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-mod reference;
-
+use crate::reference::SPECIAL_F32;
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use nodrift::{Error, interp, quat};
-use reference::SPECIAL_F32;
 
 fn special_quats() -> Vec<Quat> {
     let mut out = Vec::new();

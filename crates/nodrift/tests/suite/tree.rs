@@ -6,16 +6,11 @@
 // A failed unwrap is a failed test, with the error in the message.
 #![allow(clippy::unwrap_used)]
 
-#[cfg(target_family = "wasm")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-mod reference;
-
+use crate::reference::{M3, Rng, mat_mul, quat_matrix};
 use nodrift::Error;
 use nodrift::glam::{DVec3, Mat4, Quat, Vec3};
 use nodrift::tree::{NodeTrs, TransformTree};
 use nodrift::trs::Trs;
-use reference::{M3, Rng, mat_mul, quat_matrix};
 
 /// An affine transform in f64 for the reference: `m[row][col]` and a translation.
 #[derive(Clone, Copy)]

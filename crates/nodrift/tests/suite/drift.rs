@@ -5,16 +5,11 @@
 // A failed unwrap is a failed test, with the error in the message.
 #![allow(clippy::unwrap_used)]
 
-#[cfg(target_family = "wasm")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-mod reference;
-
+use crate::reference::SPECIAL_F32;
 use nodrift::Error;
 use nodrift::drift::{FRAMES_PER_SECOND, Params, RATES, RotationSource, Simulator, Strategy};
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use nodrift::{drift, matrix};
-use reference::SPECIAL_F32;
 
 /// Frames for the long runs: enough to matter, short enough for a debug build and a browser.
 const LONG: u64 = if cfg!(target_family = "wasm") {

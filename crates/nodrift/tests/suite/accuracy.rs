@@ -2,17 +2,12 @@
 //! The same bodies run natively (`cargo test`) and in headless Chromium (`npm test`: `cargo test --target wasm32-unknown-unknown` with wasm-bindgen-test-runner).
 #![allow(missing_docs)]
 
-#[cfg(target_family = "wasm")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-mod reference;
-
+use crate::reference::{
+    Rng, euler_cases, euler_matrix, mat3_of, matrix_angle, quat_angle, quat_matrix, slerp_matrix,
+};
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat3, Quat, Vec3};
 use nodrift::{batch, interp, quat};
-use reference::{
-    Rng, euler_cases, euler_matrix, mat3_of, matrix_angle, quat_angle, quat_matrix, slerp_matrix,
-};
 
 #[wasm_bindgen_test::wasm_bindgen_test(unsupported = test)]
 fn from_euler_matches_the_matrix_product_in_all_24_orders() {

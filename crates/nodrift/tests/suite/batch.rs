@@ -3,9 +3,6 @@
 
 #![allow(clippy::unwrap_used)]
 
-#[cfg(target_family = "wasm")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
 use nodrift::batch::{self, Kernel};
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Mat4, Quat, Vec3};

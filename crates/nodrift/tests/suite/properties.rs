@@ -1,18 +1,15 @@
 //! Property tests of the rotation invariants, with edge-case strategies (axis-aligned and
 //! singular angles, tiny and huge magnitudes) besides uniform random floats. Native only:
 //! proptest's runner is not built for the browser; the browser runs `accuracy.rs` and `edges.rs`.
-#![cfg(not(target_family = "wasm"))]
-#![allow(missing_docs, clippy::unwrap_used)]
-
-mod reference;
+#![allow(clippy::unwrap_used)]
 
 use std::f32::consts::{FRAC_PI_2, PI};
 
+use crate::reference::{euler_matrix, matrix_angle, quat_angle, quat_matrix};
 use nodrift::euler::{self, EulerOrder};
 use nodrift::glam::{Quat, Vec3};
 use nodrift::{interp, quat};
 use proptest::prelude::*;
-use reference::{euler_matrix, matrix_angle, quat_angle, quat_matrix};
 
 /// Angles that break naive code: zero, the singular values, +-pi, and tiny offsets from them.
 fn angle() -> impl Strategy<Value = f32> {

@@ -5,15 +5,10 @@
 // A failed unwrap is a failed test, with the error in the message.
 #![allow(clippy::unwrap_used)]
 
-#[cfg(target_family = "wasm")]
-wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-mod reference;
-
+use crate::reference::SPECIAL_F32;
 use nodrift::Error;
 use nodrift::glam::{Mat3, Mat4, Quat, Vec3, Vec4};
 use nodrift::trs::{SHEAR_TOLERANCE, Trs, decompose_polar};
-use reference::SPECIAL_F32;
 
 /// The angle between two rotations in f64, `q` and `-q` being the same rotation.
 fn angle(a: Quat, b: Quat) -> f64 {
