@@ -42,7 +42,7 @@ export async function waitHook(page, pred, { timeout = 20_000, what = "condition
     const err = await page.evaluate(() => window.__nodriftError ?? null);
     if (err) throw new Error(`page shows an error: ${err}`);
     await poke(page);
-    await page.waitForTimeout(Number(process.env.POLL ?? 100));
+    await page.waitForTimeout(100);
   }
   throw new Error(`timed out after ${timeout} ms waiting for ${what}; last hook: ${JSON.stringify(last)?.slice(0, 400)}`);
 }
