@@ -442,14 +442,17 @@ fn naive_drifts_and_quantized_does_not() {
     let s0 = Vec3::splat(1.75);
     let mut naive = Mat4::from_scale(s0);
     let mut quant = naive;
+    let mut q = Quat::IDENTITY;
     for i in 0..20_000u32 {
-        let q = Quat::from_axis_angle(axis, i as f32 * 0.02);
+        q = Quat::from_axis_angle(axis, i as f32 * 0.02);
         matrix::set_rotation_naive(&mut naive, q);
         matrix::set_rotation_quantized(&mut quant, q, 1.0 / 1024.0).unwrap();
     }
     let drift = (matrix::scale_of(&naive) - s0).abs().max_element() / 1.75;
     assert!(drift > 1e-4, "{drift}");
-    let q = Quat::from_axis_angle(axis, 19_999.0 * 0.02);
+    // Against the loop's last rotation, not one recomputed from constants: an optimized build
+    // folds `sin` of a constant at compile time, which may differ from the run-time `sin` in
+    // the last bit (the test failed in `cargo test --release` so).
     assert_eq!(
         quant,
         Mat4::from_scale_rotation_translation(s0, q, Vec3::ZERO)
