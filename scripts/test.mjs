@@ -24,7 +24,7 @@ run("cargo", ["doc", "--workspace", "--no-deps", ...wasm], { env: { ...process.e
 let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
 passed += await browserTests("nodrift");
 // The playground's unit tests (routes, gimbal rings, font coverage), natively.
-passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features"]));
+passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features", "--profile", "playground-test"]));
 
 // The npm package: build, JS tests, types, packing, Vite, Chromium. A suite whose script is
 // missing fails here (node cannot load it) instead of being skipped.
