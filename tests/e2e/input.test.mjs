@@ -133,10 +133,11 @@ test("input: typed values are refused when not finite and held inside the field'
 
 test("input: the paste box refuses NaN at the field; 9 and 16 numbers of a mirror both grey the outputs", async ({ page, url }) => {
   await open(page, `${url}#conversions?input=quat&q=0,0,0.6,0.8`);
+  // A paste arrives as one insertion, not as keystrokes.
   const paste = async (text) => {
     await clickWidget(page, "conv:paste");
     await page.keyboard.press("Control+A");
-    await page.keyboard.type(text);
+    await page.keyboard.insertText(text);
     await page.keyboard.press("Enter");
     await frames(page, 3);
     return hook(page);
