@@ -206,9 +206,9 @@ export function countPassed(out) {
  * `cargo build` before the tests.
  */
 export async function browserTests(crate) {
+  // The runner itself is set in .cargo/config.toml.
   const env = {
     ...process.env,
-    CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: "wasm-bindgen-test-runner",
     WASM_BINDGEN_TEST_ONLY_WEB: "1",
     WASM_BINDGEN_USE_BROWSER: "1",
     CHROMEDRIVER: chromedriver,

@@ -1,6 +1,6 @@
 //! Property tests of the rotation invariants, with edge-case strategies (axis-aligned and
 //! singular angles, tiny and huge magnitudes) besides uniform random floats. Native only:
-//! proptest's runner is not built for the browser; the browser runs `accuracy.rs` and `edges.rs`.
+//! proptest's runner is not built for the browser, where the suite's other modules run.
 #![allow(clippy::unwrap_used)]
 
 use std::f32::consts::{FRAC_PI_2, PI};
