@@ -126,14 +126,18 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     if (/^nodrift_playground_bg\.[0-9a-f]{16}\.wasm(\.br|\.gz)?$/.test(old)) rmSync(join(pkgDir, old));
   }
   renameSync(wasm, join(pkgDir, file));
+  // Compressed once (brotli at quality 11 takes seconds): measured here and written as the
+  // server's siblings, so `precompress` finds them fresh.
+  const compressed = { ".br": brotli(bytes), ".gz": gzip(bytes) };
+  for (const [ext, data] of Object.entries(compressed)) writeAtomically(join(pkgDir, file + ext), data);
   const sizes = {
     file,
     cargo: statSync(built).size,
     cargoMtimeMs: statSync(built).mtimeMs,
     wasmBindgen: afterBindgen,
     raw: bytes.length,
-    gzip: gzip(bytes).length,
-    brotli: brotli(bytes).length,
+    gzip: compressed[".gz"].length,
+    brotli: compressed[".br"].length,
     wasmOpt: opt,
     toolchain: stable ? "stable" : playgroundToolchain,
   };
@@ -161,10 +165,15 @@ export function precompress() {
       const out = src + ext;
       if (existsSync(out) && statSync(out).mtimeMs >= mtimeMs) continue;
       bytes ??= readFileSync(src);
-      writeFileSync(`${out}.tmp`, compress(bytes));
-      renameSync(`${out}.tmp`, out);
+      writeAtomically(out, compress(bytes));
     }
   }
+}
+
+/** Writes a file whole or not at all (a reader never sees half of it). */
+function writeAtomically(path, data) {
+  writeFileSync(`${path}.tmp`, data);
+  renameSync(`${path}.tmp`, path);
 }
 
 /** Prints the sizes against the budget; with `check`, fails when over it. */
