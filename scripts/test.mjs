@@ -19,6 +19,12 @@ run("cargo", ["clippy", "--workspace", "--all-targets", ...wasm, "--", "-D", "wa
 // for (the dependencies' metadata is the clippy run's).
 run("cargo", ["doc", "--workspace", "--no-deps", ...wasm], { env: { ...process.env, RUSTDOCFLAGS: "-D warnings" } });
 
+// The npm package: build, JS tests, types, packing, Vite, Chromium, in the background beside
+// the Rust tests below (much of it is one thread: its LTO link, wasm-opt, tsc, Vite; it builds
+// with its own profile, so it never waits for their cargo lock). A suite whose script is
+// missing fails (node cannot load it) instead of being skipped.
+const packageTests = runInBackground("node", ["scripts/test-package.mjs"]);
+
 // The core: unit, property, accuracy and doc tests natively (the scalar path of the batch
 // lanes), then the same bodies in Chromium with SIMD128, as the npm package is built.
 let passed = countPassed(await runTee("cargo", ["test", "-p", "nodrift"]));
@@ -26,9 +32,9 @@ passed += await browserTests("nodrift");
 // The playground's unit tests (routes, gimbal rings, font coverage), natively.
 passed += countPassed(await runTee("cargo", ["test", "-p", "nodrift-playground", "--lib", "--no-default-features", "--profile", "playground-test"]));
 
-// The npm package: build, JS tests, types, packing, Vite, Chromium. A suite whose script is
-// missing fails here (node cannot load it) instead of being skipped.
-passed += countPassed(await runTee("node", ["scripts/test-package.mjs"]));
+const packageOut = await packageTests;
+process.stdout.write(`\n== the npm package's tests (ran in the background)\n${packageOut}`);
+passed += countPassed(packageOut);
 
 // The playground: its build's output (sizes against the budget), then the server and e2e tests.
 process.stdout.write(`\n== the playground's web build (ran in the background)\n${await playgroundBuild}`);

@@ -90,14 +90,16 @@ export async function pixelStats(page, png, rect = null, other = null) {
       const [x0, y0, w, h] = rect
         ? rect.map((v) => Math.round(v * scale))
         : [0, 0, ia.width, ia.height];
-      const counts = new Map();
+      // Colours to 5 bits a channel: 32768 bins, counted in a typed array (a Map took seconds
+      // for a 1920x1080 screenshot on the page's busy main thread).
+      const counts = new Uint32Array(1 << 15);
       let differing = 0;
       let total = 0;
       for (let y = Math.max(0, y0); y < Math.min(ia.height, y0 + h); y++) {
         for (let x = Math.max(0, x0); x < Math.min(ia.width, x0 + w); x++) {
           const i = (y * ia.width + x) * 4;
           const key = ((ia.data[i] >> 3) << 10) | ((ia.data[i + 1] >> 3) << 5) | (ia.data[i + 2] >> 3);
-          counts.set(key, (counts.get(key) ?? 0) + 1);
+          counts[key]++;
           if (ib) {
             const d = Math.abs(ia.data[i] - ib.data[i]) + Math.abs(ia.data[i + 1] - ib.data[i + 1]) + Math.abs(ia.data[i + 2] - ib.data[i + 2]);
             if (d > 24) differing++;
@@ -105,9 +107,14 @@ export async function pixelStats(page, png, rect = null, other = null) {
           total++;
         }
       }
-      const dominant = Math.max(...counts.values());
+      let dominant = 0;
+      let colors = 0;
+      for (const n of counts) {
+        if (n > 0) colors++;
+        if (n > dominant) dominant = n;
+      }
       return {
-        colors: counts.size,
+        colors,
         nonDominant: 1 - dominant / total,
         differing: ib ? differing / total : null,
         pixels: total,
