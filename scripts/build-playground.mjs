@@ -1,6 +1,6 @@
 // Builds the playground for the web into web/pkg/:
 //   cargo build (wasm32, profile wasm-release, the pinned nightly) -> wasm-bindgen --target web
-//   -> wasm-opt -Oz -> the .wasm renamed after its content (nodrift_playground_bg.<hash>.wasm,
+//   -> wasm-opt -Os -> the .wasm renamed after its content (nodrift_playground_bg.<hash>.wasm,
 //   so the server can let browsers cache it for good), and prints the sizes (raw, gzip, brotli)
 //   against the budget. web/pkg/size.json names that file and its sizes (the page reads it).
 // Then it writes the precompressed siblings the server sends (scripts/serve.mjs): `.br`
@@ -31,6 +31,9 @@ export function servedWasm() {
   const { file } = JSON.parse(readFileSync(sizeFile, "utf8"));
   return typeof file === "string" && hashedWasm.test(file) && existsSync(join(pkgDir, file)) ? join(pkgDir, file) : null;
 }
+
+/** wasm-opt's optimization level for the playground (its measurements: `buildPlayground`). */
+const OPT_LEVEL = "-Os";
 
 /** gzip as the server's `.gz` files are made (and as the budget counts): zlib level 9. */
 export const gzip = (bytes) => gzipSync(bytes, { level: 9 });
@@ -95,7 +98,7 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
   const served = servedWasm();
   if (served) {
     const last = JSON.parse(readFileSync(sizeFile, "utf8"));
-    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === opt && last.raw === statSync(served).size &&
+    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === (opt ? OPT_LEVEL : false) && last.raw === statSync(served).size &&
       last.toolchain === (stable ? "stable" : playgroundToolchain) && last.brotli !== undefined) {
       console.log("\nplayground wasm: up to date (web/pkg/size.json)");
       precompress();
@@ -112,9 +115,12 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     const tmp = `${wasm}.opt`;
     // --low-memory-unused: Rust's stack sits below the data and grows down, so the first
     // 1 KiB is never addressed; constant addresses then fold into load/store offsets.
-    // One -Oz, not --converge (repeat until nothing changes): measured on this build,
-    // --converge took 237 s instead of 94 s of one core for 4.1 kB less gzip (0.27 %).
-    wasmOpt(wasm, tmp, ["-Oz", "--low-memory-unused", "--strip-debug", "--strip-producers"]);
+    // -Os, once. Measured on one build (wasm-opt is one thread here): -Oz 127 s, 3.848 MB raw,
+    // 1.5726 MB gzip, 1.2112 MB brotli; -Os 107 s, 3.874 MB raw but 1.1 kB less gzip and 1.0 kB
+    // less brotli (what is sent); -O2 is bigger. -O1 compresses far better (1.519 MB gzip,
+    // 1.168 MB brotli, 27 s) but is 4.19 MB raw, over the raw budget. --converge (repeat until
+    // nothing changes) with -Oz took 237 s instead of 94 s for 4.1 kB less gzip (0.27 %).
+    wasmOpt(wasm, tmp, [OPT_LEVEL, "--low-memory-unused", "--strip-debug", "--strip-producers"]);
     rmSync(wasm);
     renameSync(tmp, wasm);
   }
@@ -138,7 +144,7 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     raw: bytes.length,
     gzip: compressed[".gz"].length,
     brotli: compressed[".br"].length,
-    wasmOpt: opt,
+    wasmOpt: opt ? OPT_LEVEL : false,
     toolchain: stable ? "stable" : playgroundToolchain,
   };
   writeFileSync(sizeFile, `${JSON.stringify(sizes, null, 2)}\n`);
@@ -182,7 +188,7 @@ export function report(sizes, check) {
   console.log(
     `\nplayground wasm: ${mb(sizes.raw)} raw, ${mb(sizes.gzip)} gzip, ${mb(sizes.brotli)} brotli (what is sent)` +
       ` (budget ${mb(budget.raw)} / ${mb(budget.gzip)}; cargo ${mb(sizes.cargo)},` +
-      ` after wasm-bindgen ${mb(sizes.wasmBindgen)}, ${sizes.wasmOpt ? "after wasm-opt -Oz" : "no wasm-opt"}, ${sizes.toolchain})`,
+      ` after wasm-bindgen ${mb(sizes.wasmBindgen)}, ${sizes.wasmOpt ? `after wasm-opt ${sizes.wasmOpt}` : "no wasm-opt"}, ${sizes.toolchain})`,
   );
   // What a first visit downloads: every file the page loads, as the server sends it to a
   // browser that accepts brotli (tests/e2e/serving.test.mjs measures it in Chromium).

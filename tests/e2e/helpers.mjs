@@ -73,8 +73,16 @@ export async function clickWidget(page, name) {
  * and optionally the fraction of pixels that differ from another PNG.
  */
 export async function pixelStats(page, png, rect = null, other = null) {
+  return (await regionStats(page, png, [rect], other))[0];
+}
+
+/**
+ * `pixelStats` of several regions of one screenshot (`null`: all of it), decoded once: a
+ * 1920x1080 PNG takes a while to send and decode on the page's busy main thread.
+ */
+export async function regionStats(page, png, rects, other = null) {
   return page.evaluate(
-    async ({ a, b, rect }) => {
+    async ({ a, b, rects }) => {
       const load = async (b64) => {
         const img = new Image();
         img.src = `data:image/png;base64,${b64}`;
@@ -87,40 +95,42 @@ export async function pixelStats(page, png, rect = null, other = null) {
       const ia = await load(a);
       const ib = b ? await load(b) : null;
       const scale = ia.width / window.innerWidth;
-      const [x0, y0, w, h] = rect
-        ? rect.map((v) => Math.round(v * scale))
-        : [0, 0, ia.width, ia.height];
-      // Colours to 5 bits a channel: 32768 bins, counted in a typed array (a Map took seconds
-      // for a 1920x1080 screenshot on the page's busy main thread).
-      const counts = new Uint32Array(1 << 15);
-      let differing = 0;
-      let total = 0;
-      for (let y = Math.max(0, y0); y < Math.min(ia.height, y0 + h); y++) {
-        for (let x = Math.max(0, x0); x < Math.min(ia.width, x0 + w); x++) {
-          const i = (y * ia.width + x) * 4;
-          const key = ((ia.data[i] >> 3) << 10) | ((ia.data[i + 1] >> 3) << 5) | (ia.data[i + 2] >> 3);
-          counts[key]++;
-          if (ib) {
-            const d = Math.abs(ia.data[i] - ib.data[i]) + Math.abs(ia.data[i + 1] - ib.data[i + 1]) + Math.abs(ia.data[i + 2] - ib.data[i + 2]);
-            if (d > 24) differing++;
+      return rects.map((rect) => {
+        const [x0, y0, w, h] = rect
+          ? rect.map((v) => Math.round(v * scale))
+          : [0, 0, ia.width, ia.height];
+        // Colours to 5 bits a channel: 32768 bins, counted in a typed array (a Map took seconds
+        // for a 1920x1080 screenshot on the page's busy main thread).
+        const counts = new Uint32Array(1 << 15);
+        let differing = 0;
+        let total = 0;
+        for (let y = Math.max(0, y0); y < Math.min(ia.height, y0 + h); y++) {
+          for (let x = Math.max(0, x0); x < Math.min(ia.width, x0 + w); x++) {
+            const i = (y * ia.width + x) * 4;
+            const key = ((ia.data[i] >> 3) << 10) | ((ia.data[i + 1] >> 3) << 5) | (ia.data[i + 2] >> 3);
+            counts[key]++;
+            if (ib) {
+              const d = Math.abs(ia.data[i] - ib.data[i]) + Math.abs(ia.data[i + 1] - ib.data[i + 1]) + Math.abs(ia.data[i + 2] - ib.data[i + 2]);
+              if (d > 24) differing++;
+            }
+            total++;
           }
-          total++;
         }
-      }
-      let dominant = 0;
-      let colors = 0;
-      for (const n of counts) {
-        if (n > 0) colors++;
-        if (n > dominant) dominant = n;
-      }
-      return {
-        colors,
-        nonDominant: 1 - dominant / total,
-        differing: ib ? differing / total : null,
-        pixels: total,
-      };
+        let dominant = 0;
+        let colors = 0;
+        for (const n of counts) {
+          if (n > 0) colors++;
+          if (n > dominant) dominant = n;
+        }
+        return {
+          colors,
+          nonDominant: 1 - dominant / total,
+          differing: ib ? differing / total : null,
+          pixels: total,
+        };
+      });
     },
-    { a: png.toString("base64"), b: other ? other.toString("base64") : null, rect },
+    { a: png.toString("base64"), b: other ? other.toString("base64") : null, rects },
   );
 }
 

@@ -4,7 +4,7 @@
 // Screenshots of every view at every size go to target/e2e-screens/ (for looking at).
 import { mkdirSync, writeFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
-import { assert, clickWidget, frames, hook, open, pixelStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
+import { assert, clickWidget, frames, hook, open, regionStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
 
 export const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
@@ -73,9 +73,8 @@ for (const [w, h] of SIZES) {
       assert(visible[3] >= Math.min(main[3], 300) / 3, `${tab}: only ${visible[3]} px of the main view ${fmt(main)} show`);
       const png = await shot(page);
       writeFileSync(`${screens}${tab}-${w}x${h}.png`, png);
-      const whole = await pixelStats(page, png);
+      const [whole, view] = await regionStats(page, png, [null, visible]);
       assert(whole.colors > 60 && whole.nonDominant > 0.12, `${tab}: page looks blank: ${JSON.stringify(whole)}`);
-      const view = await pixelStats(page, png, visible);
       assert(view.colors > 40 && view.nonDominant > 0.04, `${tab}: main view looks empty: ${JSON.stringify(view)}`);
     }
   });

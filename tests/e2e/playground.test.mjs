@@ -1,6 +1,6 @@
 // Browser end-to-end tests of the playground, run by scripts/test-playground.mjs.
 // Each test gets a fresh page; any console error or uncaught page error fails it.
-import { WIDE, assert, clickWidget, frames, hook, open, pixelStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
+import { WIDE, assert, clickWidget, frames, hook, open, pixelStats, regionStats, shot, waitHook, widgetCenter } from "./helpers.mjs";
 
 const TABS = ["drift", "gimbal", "interpolation", "conversions", "worlds"];
 /** The main 3D viewport of each tab (a rectangle the app publishes). */
@@ -23,12 +23,11 @@ for (const tab of TABS) {
     assert(h.backend === "WebGL2", `backend ${h.backend}`);
     await frames(page, 5);
     const png = await shot(page);
-    const whole = await pixelStats(page, png);
-    assert(whole.colors > 60 && whole.nonDominant > 0.12, `page looks blank: ${JSON.stringify(whole)}`);
     const rect = (await hook(page)).widgets[VIEW[tab]];
     assert(rect, `viewport ${VIEW[tab]} not published`);
+    const [whole, view] = await regionStats(page, png, [null, rect]);
+    assert(whole.colors > 60 && whole.nonDominant > 0.12, `page looks blank: ${JSON.stringify(whole)}`);
     // Inside the viewport: more than the flat background, i.e. meshes were drawn.
-    const view = await pixelStats(page, png, rect);
     assert(view.colors > 40 && view.nonDominant > 0.04, `3D viewport looks empty: ${JSON.stringify(view)}`);
     const title = await page.evaluate(() => document.getElementById("status").classList.contains("hidden"));
     assert(title, "loading overlay still visible");
