@@ -83,6 +83,8 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     nightly.push(`+${playgroundToolchain}`);
   }
   const rustflags = [process.env.RUSTFLAGS ?? "", ...flags].join(" ").trim();
+  /** What size.json records of wasm-opt: its level, or false without it. */
+  const optLevel = opt ? OPT_LEVEL : false;
   run("cargo", [
     ...nightly, "build", "--lib", "-p", "nodrift-playground",
     "--target", "wasm32-unknown-unknown", "--profile", "wasm-release",
@@ -98,7 +100,7 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
   const served = servedWasm();
   if (served) {
     const last = JSON.parse(readFileSync(sizeFile, "utf8"));
-    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === (opt ? OPT_LEVEL : false) && last.raw === statSync(served).size &&
+    if (last.cargoMtimeMs === statSync(built).mtimeMs && last.wasmOpt === optLevel && last.raw === statSync(served).size &&
       last.toolchain === (stable ? "stable" : playgroundToolchain) && last.brotli !== undefined) {
       console.log("\nplayground wasm: up to date (web/pkg/size.json)");
       precompress();
@@ -144,7 +146,7 @@ export function buildPlayground({ opt = true, stable = false, check = false } = 
     raw: bytes.length,
     gzip: compressed[".gz"].length,
     brotli: compressed[".br"].length,
-    wasmOpt: opt ? OPT_LEVEL : false,
+    wasmOpt: optLevel,
     toolchain: stable ? "stable" : playgroundToolchain,
   };
   writeFileSync(sizeFile, `${JSON.stringify(sizes, null, 2)}\n`);
