@@ -223,30 +223,43 @@ export async function browserTests(crate) {
   return ran;
 }
 
-/**
- * Headless Chromium through playwright-core (an npm dependency, imported on first use): runs
- * `fn({ browser, page, problems, url })` on a fresh browser and page and closes the browser
- * afterwards, whatever happens. `problems` collects uncaught page errors and console messages
- * of the types in `console` (default: errors), as strings. With `serve`, that folder is served
- * on a free port for the call and `url` is its address.
- *
- * A fresh browser per call: one browser for many WebGL pages crashed here (software GL), and
- * one page must not slow or break the next.
- */
-export async function withChromium(fn, { viewport = { width: 1280, height: 800 }, console: types = ["error"], serve: dir } = {}) {
+/** Headless Chromium through playwright-core (an npm dependency, imported on first use). */
+export async function launchChromium() {
   const { chromium: pw } = await import("playwright-core");
   if (!existsSync(chromium)) fail(`Chromium not found at ${chromium}: run \`npm run setup\` (or set CHROME_BIN)`);
-  const served = dir ? await (await import("./serve.mjs")).serve(dir, 0) : null;
-  const browser = await pw.launch({ executablePath: chromium, args: chromiumArgs });
+  return pw.launch({ executablePath: chromium, args: chromiumArgs });
+}
+
+/**
+ * Runs `fn({ browser, page, problems })` on a fresh page of `browser` in a context of its own
+ * (its own cache, storage and permissions, as a new browser has) and closes that context
+ * afterwards, whatever happens. `problems` collects uncaught page errors and console messages
+ * of the types in `console` (default: errors), as strings.
+ */
+export async function withPage(browser, fn, { viewport = { width: 1280, height: 800 }, console: types = ["error"] } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   try {
-    const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
     const page = await context.newPage();
     const problems = [];
     page.on("console", (m) => {
       if (types.includes(m.type())) problems.push(`console.${m.type()}: ${m.text()}`);
     });
     page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
-    return await fn({ browser, page, problems, url: served?.url });
+    return await fn({ browser, page, problems });
+  } finally {
+    await context.close().catch(() => {});
+  }
+}
+
+/**
+ * `withPage` on a browser of its own, closed afterwards whatever happens. With `serve`, that
+ * folder is served on a free port for the call and `url` (passed to `fn`) is its address.
+ */
+export async function withChromium(fn, { serve: dir, ...options } = {}) {
+  const served = dir ? await (await import("./serve.mjs")).serve(dir, 0) : null;
+  const browser = await launchChromium();
+  try {
+    return await withPage(browser, (args) => fn({ ...args, url: served?.url }), options);
   } finally {
     await browser.close().catch(() => {});
     served?.server.close();

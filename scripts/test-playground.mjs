@@ -9,7 +9,7 @@
 import { readdirSync } from "node:fs";
 import { join } from "node:path";
 import { pathToFileURL } from "node:url";
-import { fail, root, runCapture, withChromium } from "./lib.mjs";
+import { fail, launchChromium, root, runCapture, withPage } from "./lib.mjs";
 import { buildPlayground, servedWasm } from "./build-playground.mjs";
 import { serve } from "./serve.mjs";
 
@@ -40,12 +40,16 @@ for (const file of readdirSync(dir).filter((f) => f.endsWith(".test.mjs")).sort(
 let passed = 0;
 let failed = 0;
 const failures = [];
+// One browser, a context of its own per test (its own cache and storage, as a fresh browser
+// has): 36 launches cost about 25 s of the suite's ~190 here. A test that crashes the browser
+// (software WebGL has, with many pages) fails, and the next test gets a new one.
+let browser = null;
 for (const t of tests) {
   if (filter && !t.name.includes(filter)) continue;
-  // A browser per test (see withChromium): a crash or a stuck page cannot take the next with it.
   const started = Date.now();
   try {
-    await withChromium(async ({ page, browser, problems }) => {
+    if (!browser?.isConnected()) browser = await launchChromium();
+    await withPage(browser, async ({ page, problems }) => {
       await t.fn({ page, url, browser });
       const panic = await page.evaluate(() => (typeof window.__nodriftPanic === "function" ? window.__nodriftPanic() : null));
       if (panic) throw new Error(`panic: ${panic}`);
@@ -59,6 +63,7 @@ for (const t of tests) {
     console.log(`  FAIL  ${t.name}\n        ${String(e?.message ?? e).split("\n").join("\n        ")}`);
   }
 }
+await browser?.close().catch(() => {});
 server.close();
 
 console.log(`\nplayground e2e: ${passed} passed, ${failed} failed`);

@@ -2,7 +2,7 @@
 // Set-up first (installs what is missing), then Rust checks, then the browser and package tests.
 // The playground's web build (the longest single step, and partly single-threaded: its LTO link
 // and wasm-opt) runs in the background meanwhile, so its serial stretches overlap the other
-// steps; its end-to-end tests run last, on that build.
+// steps; its end-to-end tests follow it, beside the Rust tests.
 import { browserTests, countPassed, run, runInBackground, runTee, timings } from "./lib.mjs";
 
 const started = Date.now();
@@ -24,6 +24,13 @@ run("cargo", ["doc", "--workspace", "--no-deps", ...wasm], { env: { ...process.e
 // with its own profile, so it never waits for their cargo lock). A suite whose script is
 // missing fails (node cannot load it) instead of being skipped.
 const packageTests = runInBackground("node", ["scripts/test-package.mjs"]);
+// The playground's server and e2e tests, in the background too, as soon as its build is done
+// (about when the Rust tests start): the e2e suite is software WebGL in Chromium, about 1.7 of
+// the 2 cores here, and the Rust tests below leave gaps (links, test runs, Chromium starts).
+const playgroundTests = playgroundBuild.then(async (built) => ({
+  built,
+  tested: await runInBackground("node", ["scripts/test-playground.mjs", "--no-build"]),
+}));
 
 // The core: unit, property, accuracy and doc tests natively (the scalar path of the batch
 // lanes), then the same bodies in Chromium with SIMD128, as the npm package is built.
@@ -37,8 +44,10 @@ process.stdout.write(`\n== the npm package's tests (ran in the background)\n${pa
 passed += countPassed(packageOut);
 
 // The playground: its build's output (sizes against the budget), then the server and e2e tests.
-process.stdout.write(`\n== the playground's web build (ran in the background)\n${await playgroundBuild}`);
-passed += countPassed(await runTee("node", ["scripts/test-playground.mjs", "--no-build"]));
+const { built, tested } = await playgroundTests;
+process.stdout.write(`\n== the playground's web build (ran in the background)\n${built}`);
+process.stdout.write(`\n== the playground's server and e2e tests (ran in the background)\n${tested}`);
+passed += countPassed(tested);
 
 console.log("\nnpm test: wall time per step");
 for (const { shown, seconds } of timings) console.log(`  ${seconds.toFixed(1).padStart(7)} s  ${shown.length > 100 ? `${shown.slice(0, 97)}...` : shown}`);
