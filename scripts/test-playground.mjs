@@ -40,9 +40,10 @@ for (const file of readdirSync(dir).filter((f) => f.endsWith(".test.mjs")).sort(
 let passed = 0;
 let failed = 0;
 const failures = [];
-// One browser, a context of its own per test (its own cache and storage, as a fresh browser
-// has): 36 launches cost about 25 s of the suite's ~190 here. A test that crashes the browser
-// (software WebGL has, with many pages) fails, and the next test gets a new one.
+// One browser, a context of its own per test (its own cache, storage and permissions, as a
+// fresh browser has): the suite took 193 s here with a browser per test, 167 and 184 s with
+// one. A test that crashes the browser (software WebGL has, with many pages) fails, and the
+// next test gets a new one.
 let browser = null;
 for (const t of tests) {
   if (filter && !t.name.includes(filter)) continue;
