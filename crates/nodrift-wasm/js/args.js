@@ -79,30 +79,36 @@ function wrongLength(func, name, given, expected) {
 }
 
 /**
- * The `n` numbers of an array-like (a plain array, any typed array, `arguments`), as a new
- * plain array. Typed arrays are read through intrinsics (no user code runs); other array-likes
- * are read index by index, once each, and every value must be a number.
+ * The `n` numbers of an array-like (a plain array, any number typed array, `arguments`) into
+ * `dst[at .. at + n]`, allocating nothing. Typed arrays are read through intrinsics and their
+ * elements directly (an index of a typed array reaches its buffer, never a getter); other
+ * array-likes are read index by index, once each, and every value must be a number.
  */
-export function numbers(func, name, v, n) {
-  const what = `an array of ${n} numbers`;
-  object(func, name, v, what);
+export function numbersInto(func, name, v, n, dst, at) {
+  if (v === null || (typeof v !== "object" && typeof v !== "function")) throw typeError(func, name, `an array of ${n} numbers`, v);
   const tag = taTag.call(v);
   if (tag !== undefined) {
-    if (CTORS[tag] === undefined) throw typeError(func, name, what, v);
+    if (CTORS[tag] === undefined) throw typeError(func, name, `an array of ${n} numbers`, v);
+    // A detached buffer has length 0: it fails here.
     const len = taLength.call(v);
     if (len !== n) throw wrongLength(func, name, len, n);
-    const view = new CTORS[tag](taBuffer.call(v), taByteOffset.call(v), n);
-    return Array.from(view);
+    for (let i = 0; i < n; i++) dst[at + i] = v[i];
+    return;
   }
   const len = v.length;
-  if (typeof len !== "number") throw typeError(func, name, what, v);
+  if (typeof len !== "number") throw typeError(func, name, `an array of ${n} numbers`, v);
   if (len !== n) throw wrongLength(func, name, len, n);
-  const out = new Array(n);
   for (let i = 0; i < n; i++) {
     const x = v[i];
     if (typeof x !== "number") throw typeError(func, `${name}[${i}]`, "a number", x);
-    out[i] = x;
+    dst[at + i] = x;
   }
+}
+
+/** The `n` numbers of an array-like as a new plain array (see `numbersInto`). */
+export function numbers(func, name, v, n) {
+  const out = new Array(n);
+  numbersInto(func, name, v, n, out, 0);
   return out;
 }
 
@@ -117,8 +123,9 @@ export function writable(func, name, out, n, offset = 0) {
   if (tag !== undefined && CTORS[tag] === undefined) throw typeError(func, name, what, out);
   const len = tag !== undefined ? taLength.call(out) : out.length;
   if (typeof len !== "number") throw typeError(func, name, what, out);
-  // A detached typed array has length 0, so it fails here too.
-  if (len < offset + n || (offset === 0 && len !== n && tag !== undefined)) {
+  // A detached typed array has length 0, so it fails here too; so does a NaN or fractional
+  // `length` of an array-like (`len < offset + n` alone lets NaN through).
+  if (!Number.isInteger(len) || len < offset + n || (offset === 0 && len !== n && tag !== undefined)) {
     throw wrongLength(func, name, len, offset === 0 ? n : `at least ${offset + n}`);
   }
   return len;

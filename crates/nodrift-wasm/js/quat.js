@@ -1,7 +1,12 @@
-// `Quat`: a quaternion value, four numbers in a plain JS object. Every operation is one call
-// into the core; nothing here computes.
+// `Quat`: a quaternion value, four numbers in a plain JS object. The small operations run in
+// JS (kernels.js: the core's formulas, the core's bits); the rest, and every error, come from
+// the core through one wasm call.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, finite32, num, numbers, object, result, typeError, writeInto } from "./args.js";
+import { F32, finite, finite32, num, numbers, object, result, typeError, typedArrayTag, writeInto } from "./args.js";
+import {
+  K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
+  quatLength, quatMul, quatNlerp, quatNormalize, quatRotateVec3, quatSlerp, quatToEuler, quatToMat3, quatToMat4,
+} from "./kernels.js";
 import { I, O, fail, order } from "./wasm.js";
 
 const fround = Math.fround;
@@ -57,6 +62,17 @@ function f32s(x, y, z, w) {
   );
 }
 
+/**
+ * After a kernel declined (see kernels.js): the wasm twin's `status`, and its first `n`
+ * results copied into `K`, or its error thrown. (`O()` first: before init it throws the
+ * clear error, and the twin is called only after it.)
+ */
+export function twin(F, status, n) {
+  if (status !== 0) throw fail(F);
+  const o = O();
+  for (let i = 0; i < n; i++) K[i] = o[i];
+}
+
 /** The result area's first four numbers as `out` (a new Quat when it is undefined). */
 function give(func, out, o) {
   const x = o[0];
@@ -67,9 +83,16 @@ function give(func, out, o) {
   return setQ(func, out, x, y, z, w);
 }
 
-/** Writes four numbers into the quaternion-like `out`. */
+/**
+ * Writes four numbers into the quaternion-like `out`; an array or typed array gets them as
+ * `[x, y, z, w]`, as `toArray(out)` writes them.
+ */
 export function setQ(func, out, x, y, z, w) {
   if (out === null || typeof out !== "object") throw typeError(func, "out", "a Quat to write the result into", out);
+  if (Array.isArray(out) || typedArrayTag(out) !== undefined) {
+    writeInto(func, "out", out, [x, y, z, w]);
+    return out;
+  }
   try {
     out.x = x;
     out.y = y;
@@ -128,11 +151,18 @@ export function putMatrix(func, name, m, n) {
 export class Quat {
   /** A quaternion with the given components (default: the identity), stored as given, rounded to f32. */
   constructor(x = 0, y = 0, z = 0, w = 1) {
-    if (!f32s(x, y, z, w)) badComponents("new Quat", x, y, z, w);
-    this.x = fround(x);
-    this.y = fround(y);
-    this.z = fround(z);
-    this.w = fround(w);
+    if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") {
+      badComponents("new Quat", x, y, z, w);
+    }
+    const a = fround(x);
+    const b = fround(y);
+    const c = fround(z);
+    const d = fround(w);
+    if (!(Number.isFinite(a) && Number.isFinite(b) && Number.isFinite(c) && Number.isFinite(d))) badComponents("new Quat", x, y, z, w);
+    this.x = a;
+    this.y = b;
+    this.z = c;
+    this.w = d;
   }
 
   /** The identity rotation `[0, 0, 0, 1]`. */
@@ -160,14 +190,20 @@ export class Quat {
     return new Quat(v[0], v[1], v[2], v[3]);
   }
 
-  /** The rotation of `angle` radians about `axis` (`[x, y, z]` or `x, y, z`; any non-zero length). */
-  static fromAxisAngle(a, b, c, d) {
+  /**
+   * The rotation of `angle` radians about `axis` (`x, y, z` or `[x, y, z]`; any non-zero
+   * length), as a new Quat or into `out`.
+   */
+  static fromAxisAngle(a, b, c, d, e) {
     const F = "Quat.fromAxisAngle";
     const used = readV(F, "axis", a, b, c);
     const angle = num(F, "angle", used === 3 ? d : b);
-    const o = O();
-    if (raw.quat_from_axis_angle(vx, vy, vz, angle) !== 0) throw fail(F);
-    return give(F, undefined, o);
+    const out = used === 3 ? e : c;
+    const x = vx;
+    const y = vy;
+    const z = vz;
+    if (!quatFromAxisAngle(x, y, z, angle)) twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ(F, out, K[0], K[1], K[2], K[3]);
   }
 
   /** The rotation of positional Euler angles `a, b, c` (radians) in `order` (default `"XYZ"`). */
@@ -178,9 +214,8 @@ export class Quat {
       num("Quat.fromEuler", "b", b);
       num("Quat.fromEuler", "c", c);
     }
-    const o = O();
-    if (raw.quat_from_euler(a, b, c, k) !== 0) throw fail("Quat.fromEuler");
-    return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ("Quat.fromEuler", out, o[0], o[1], o[2], o[3]);
+    if (!quatFromEuler(a, b, c, k)) twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ("Quat.fromEuler", out, K[0], K[1], K[2], K[3]);
   }
 
   /** The rotation of a column-major 3x3 matrix (9 numbers). */
@@ -271,40 +306,39 @@ export class Quat {
     const bz = r.z;
     const bw = r.w;
     if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat("Quat.mul", "r", r);
-    const o = O();
-    if (raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0) !== 0) throw fail("Quat.mul");
-    return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ("Quat.mul", out, o[0], o[1], o[2], o[3]);
+    if (!quatMul(ax, ay, az, aw, bx, by, bz, bw)) twin("Quat.mul", (O(), raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0)), 4);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ("Quat.mul", out, K[0], K[1], K[2], K[3]);
   }
 
   /** The exact Hamilton product `this * r` of any two quaternions (not renormalized). */
   hamilton(r, out = undefined) {
-    const o = pair(this, "Quat.hamilton", HAMILTON, r, "r", 0);
-    return give("Quat.hamilton", out, o);
+    pair(this, "Quat.hamilton", HAMILTON, quatHamilton, r, "r", 0);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ("Quat.hamilton", out, K[0], K[1], K[2], K[3]);
   }
 
   /** The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion. */
   conjugate(out = undefined) {
-    return unary(this, "Quat.conjugate", raw.quat_conjugate, out);
+    return unary(this, "Quat.conjugate", quatConjugate, raw.quat_conjugate, out);
   }
 
   /** The inverse `conjugate / |q|^2`. */
   inverse(out = undefined) {
-    return unary(this, "Quat.inverse", raw.quat_inverse, out);
+    return unary(this, "Quat.inverse", quatInverse, raw.quat_inverse, out);
   }
 
   /** `this / |this|` (in f64). */
   normalize(out = undefined) {
-    return unary(this, "Quat.normalize", raw.quat_normalize, out);
+    return unary(this, "Quat.normalize", quatNormalize, raw.quat_normalize, out);
   }
 
   /** The quaternion logarithm. */
   log(out = undefined) {
-    return unary(this, "Quat.log", raw.quat_log, out);
+    return unary(this, "Quat.log", null, raw.quat_log, out);
   }
 
   /** The quaternion exponential. */
   exp(out = undefined) {
-    return unary(this, "Quat.exp", raw.quat_exp, out);
+    return unary(this, "Quat.exp", null, raw.quat_exp, out);
   }
 
 
@@ -312,26 +346,28 @@ export class Quat {
   length() {
     const F = "Quat.length";
     readQ(F, "this", this);
-    const o = O();
-    if (raw.quat_length(qx, qy, qz, qw) !== 0) throw fail(F);
-    return o[0];
+    if (!quatLength(qx, qy, qz, qw)) twin(F, (O(), raw.quat_length(qx, qy, qz, qw)), 1);
+    return K[0];
   }
 
   /** The 4D dot product with `r`, in f64. */
   dot(r) {
-    return pair(this, "Quat.dot", DOT, r, "r", 0)[0];
+    pair(this, "Quat.dot", DOT, quatDot, r, "r", 0);
+    return K[0];
   }
 
   /** Whether every component is within `epsilon` (default 1e-6, finite and >= 0) of `r`'s. */
   equals(r, epsilon = 1e-6) {
     const F = "Quat.equals";
     if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
-    return pair(this, F, EQUALS, r, "r", epsilon)[0] === 1;
+    pair(this, F, EQUALS, quatEquals, r, "r", epsilon);
+    return K[0] === 1;
   }
 
   /** The angle in radians, in `[0, pi]`, of the rotation from `this` to `b`; exact for tiny angles. */
   angleTo(b) {
-    return pair(this, "Quat.angleTo", ANGLE, b, "b", 0)[0];
+    pair(this, "Quat.angleTo", ANGLE, quatAngleTo, b, "b", 0);
+    return K[0];
   }
 
   /** Rotates the vector (`x, y, z` or `[x, y, z]`): `q v q^-1`, as a new Float32Array(3) or into `out`. */
@@ -343,9 +379,15 @@ export class Quat {
     const y = vy;
     const z = vz;
     readQ(F, "this", this);
-    const o = O();
-    if (raw.quat_rotate_vec3(qx, qy, qz, qw, x, y, z) !== 0) throw fail(F);
-    return result(F, out, o, 3);
+    if (!quatRotateVec3(qx, qy, qz, qw, x, y, z)) twin(F, (O(), raw.quat_rotate_vec3(qx, qy, qz, qw, x, y, z)), 3);
+    if (out === undefined) {
+      const v = new F32(3);
+      v[0] = K[0];
+      v[1] = K[1];
+      v[2] = K[2];
+      return v;
+    }
+    return result(F, out, K, 3);
   }
 
   /** The positional Euler angles `[a, b, c]` in `order` (default `"XYZ"`), as a Float32Array(3) or into `out`. */
@@ -357,16 +399,15 @@ export class Quat {
     const z = this.z;
     const w = this.w;
     if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat("Quat.toEuler", "this", this);
-    const o = O();
-    if (raw.quat_to_euler(x, y, z, w, k) !== 0) throw fail("Quat.toEuler");
+    if (!quatToEuler(x, y, z, w, k)) twin("Quat.toEuler", (O(), raw.quat_to_euler(x, y, z, w, k)), 3);
     if (out === undefined) {
       const e = new F32(3);
-      e[0] = o[0];
-      e[1] = o[1];
-      e[2] = o[2];
+      e[0] = K[0];
+      e[1] = K[1];
+      e[2] = K[2];
       return e;
     }
-    return result("Quat.toEuler", out, o, 3);
+    return result("Quat.toEuler", out, K, 3);
   }
 
   /** Whether this rotation is at gimbal lock in `order` (middle angle within 1e-3 rad of singular). */
@@ -394,18 +435,16 @@ export class Quat {
   toMat3(out = undefined) {
     const F = "Quat.toMat3";
     readQ(F, "this", this);
-    const o = O();
-    if (raw.quat_to_mat3(qx, qy, qz, qw) !== 0) throw fail(F);
-    return result(F, out, o, 9);
+    if (!quatToMat3(qx, qy, qz, qw)) twin(F, (O(), raw.quat_to_mat3(qx, qy, qz, qw)), 9);
+    return result(F, out, K, 9);
   }
 
   /** The rotation matrix as a column-major 4x4 (no translation), a new Float32Array(16) or into `out`. */
   toMat4(out = undefined) {
     const F = "Quat.toMat4";
     readQ(F, "this", this);
-    const o = O();
-    if (raw.quat_to_mat4(qx, qy, qz, qw) !== 0) throw fail(F);
-    return result(F, out, o, 16);
+    if (!quatToMat4(qx, qy, qz, qw)) twin(F, (O(), raw.quat_to_mat4(qx, qy, qz, qw)), 16);
+    return result(F, out, K, 16);
   }
 
   /** The axis (unit Float32Array(3)) and angle (radians, in `[0, pi]`). */
@@ -419,17 +458,17 @@ export class Quat {
 
   /** Spherical linear interpolation to `b` along the shorter arc; within 1e-6 rad of exact. */
   slerp(b, t, out = undefined) {
-    return interp(this, "Quat.slerp", 0, b, t, out);
+    return interp(this, "Quat.slerp", SLERP, quatSlerp, b, t, out);
   }
 
   /** Slerp along the longer arc. */
   slerpLong(b, t, out = undefined) {
-    return interp(this, "Quat.slerpLong", 1, b, t, out);
+    return interp(this, "Quat.slerpLong", SLERP_LONG, null, b, t, out);
   }
 
   /** Normalized linear interpolation along the shorter arc. */
   nlerp(b, t, out = undefined) {
-    return interp(this, "Quat.nlerp", 2, b, t, out);
+    return interp(this, "Quat.nlerp", NLERP, quatNlerp, b, t, out);
   }
 
 
@@ -480,19 +519,24 @@ export class Quat {
   }
 }
 
-function unary(self, F, f, out) {
+/** A one-quaternion operation: `kernel` (or null: wasm only), else its twin `f`. */
+function unary(self, F, kernel, f, out) {
   if (self == null) notQuat(F, "this", self);
   const x = self.x;
   const y = self.y;
   const z = self.z;
   const w = self.w;
   if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat(F, "this", self);
-  const o = O();
-  if (f(x, y, z, w) !== 0) throw fail(F);
-  return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ(F, out, o[0], o[1], o[2], o[3]);
+  if (kernel === null || !kernel(x, y, z, w)) twin(F, (O(), f(x, y, z, w)), 4);
+  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ(F, out, K[0], K[1], K[2], K[3]);
 }
 
-function interp(self, F, kind, b, t, out) {
+// What `raw.quat_interp` computes (see crates/nodrift-wasm/src/quat.rs).
+const SLERP = 0;
+const SLERP_LONG = 1;
+const NLERP = 2;
+
+function interp(self, F, kind, kernel, b, t, out) {
   if (self == null) notQuat(F, "this", self);
   const ax = self.x;
   const ay = self.y;
@@ -506,22 +550,21 @@ function interp(self, F, kind, b, t, out) {
   const bw = b.w;
   if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
   if (typeof t !== "number") num(F, "t", t);
-  const o = O();
-  if (raw.quat_interp(kind, ax, ay, az, aw, bx, by, bz, bw, t) !== 0) throw fail(F);
-  return out === undefined ? new Quat(o[0], o[1], o[2], o[3]) : setQ(F, out, o[0], o[1], o[2], o[3]);
+  if (kernel === null || !kernel(ax, ay, az, aw, bx, by, bz, bw, t)) {
+    twin(F, (O(), raw.quat_interp(kind, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
+  }
+  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ(F, out, K[0], K[1], K[2], K[3]);
 }
 
-/** `raw.quat_pair(op)` of `self` and `r` (named `name`): the result area. */
-function pair(self, F, op, r, name, epsilon) {
+/** `raw.quat_pair(op)` of `self` and `r` (named `name`), by its kernel where it can: into `K`. */
+function pair(self, F, op, kernel, r, name, epsilon) {
   readQ(F, "this", self);
   const ax = qx;
   const ay = qy;
   const az = qz;
   const aw = qw;
   readQ(F, name, r);
-  const o = O();
-  if (raw.quat_pair(op, ax, ay, az, aw, qx, qy, qz, qw, epsilon) !== 0) throw fail(F);
-  return o;
+  if (!kernel(ax, ay, az, aw, qx, qy, qz, qw, epsilon)) twin(F, (O(), raw.quat_pair(op, ax, ay, az, aw, qx, qy, qz, qw, epsilon)), 1 + 3 * (op === HAMILTON));
 }
 
 function fromVectors(F, kind, names, a, b) {

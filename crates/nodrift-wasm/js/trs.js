@@ -1,42 +1,45 @@
 // `Trs`: translation, rotation and scale kept apart (the seed's `Pose`), a plain JS value.
+// The small operations run in JS (kernels.js: the core's formulas, the core's bits); matrix
+// decomposition, and every error, come from the core through one wasm call.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, finite32, numbers, object, result, typeError, writable, writeInto } from "./args.js";
-import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, vx, vy, vz } from "./quat.js";
+import { F32, finite, finite32, numbers, numbersInto, object, result, typeError, writable, writeInto } from "./args.js";
+import { K, trsInverse, trsLerp, trsMul, trsToMat4, trsTransform } from "./kernels.js";
+import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, twin, vx, vy, vz } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
-// The ten numbers of the last transform read by `readT`: translation, rotation, scale.
-const T = new Float64Array(10);
+// The numbers of the last one or two transforms read by `readT`: `this` at 0, `other` at 10,
+// each as translation, rotation, scale. Read into this buffer, so that reading allocates nothing.
+const T = new Float64Array(20);
 
-/** Reads a transform-like `{translation, rotation, scale}` into `T`. */
-function readT(func, name, v) {
+/** Reads a transform-like `{translation, rotation, scale}` into `T[at .. at + 10]`. */
+function readT(func, name, v, at = 0) {
   object(func, name, v, "a Trs (an object with translation, rotation and scale)");
   const t = v.translation;
   const r = v.rotation;
   const s = v.scale;
-  const tt = numbers(func, `${name}.translation`, t, 3);
-  readQ(func, `${name}.rotation`, r);
+  numbersInto(func, `${name}.translation`, t, 3, T, at);
   // Copied at once: reading the scale may run user code that reads other quaternions.
-  const rx = qx;
-  const ry = qy;
-  const rz = qz;
-  const rw = qw;
-  const ss = numbers(func, `${name}.scale`, s, 3);
-  T[0] = tt[0];
-  T[1] = tt[1];
-  T[2] = tt[2];
-  T[3] = rx;
-  T[4] = ry;
-  T[5] = rz;
-  T[6] = rw;
-  T[7] = ss[0];
-  T[8] = ss[1];
-  T[9] = ss[2];
+  readQ(func, `${name}.rotation`, r);
+  T[at + 3] = qx;
+  T[at + 4] = qy;
+  T[at + 5] = qz;
+  T[at + 6] = qw;
+  numbersInto(func, `${name}.scale`, s, 3, T, at + 7);
 }
 
-/** The ten numbers from `o[at..]` as `out` (a new Trs when undefined). */
-function give(func, out, o, at = 0) {
-  const v = Array.from(o.subarray(at, at + 10));
-  if (out === undefined) return make(v);
+/** The ten numbers `K[0..10]` as `out` (a new Trs when undefined). */
+function give(func, out) {
+  if (out === undefined) return make();
+  const t0 = K[0];
+  const t1 = K[1];
+  const t2 = K[2];
+  const rx = K[3];
+  const ry = K[4];
+  const rz = K[5];
+  const rw = K[6];
+  const s0 = K[7];
+  const s1 = K[8];
+  const s2 = K[9];
   object(func, "out", out, "a Trs to write the result into");
   const t = out.translation;
   const s = out.scale;
@@ -45,24 +48,33 @@ function give(func, out, o, at = 0) {
   writable(func, "out.scale", s, 3);
   object(func, "out.rotation", r, "a Quat to write into");
   try {
-    t[0] = v[0];
-    t[1] = v[1];
-    t[2] = v[2];
-    s[0] = v[7];
-    s[1] = v[8];
-    s[2] = v[9];
+    t[0] = t0;
+    t[1] = t1;
+    t[2] = t2;
+    s[0] = s0;
+    s[1] = s1;
+    s[2] = s2;
   } catch (e) {
     throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
   }
-  setQ(func, r, v[3], v[4], v[5], v[6]);
+  setQ(func, r, rx, ry, rz, rw);
   return out;
 }
 
-function make(v) {
+/** A new Trs of `K[0..10]` (f32 values already: nothing to check). */
+function make() {
   const t = Object.create(Trs.prototype);
-  t.translation = new F32([v[0], v[1], v[2]]);
-  t.rotation = new Quat(v[3], v[4], v[5], v[6]);
-  t.scale = new F32([v[7], v[8], v[9]]);
+  const tr = new F32(3);
+  tr[0] = K[0];
+  tr[1] = K[1];
+  tr[2] = K[2];
+  const sc = new F32(3);
+  sc[0] = K[7];
+  sc[1] = K[8];
+  sc[2] = K[9];
+  t.translation = tr;
+  t.rotation = new Quat(K[3], K[4], K[5], K[6]);
+  t.scale = sc;
   return t;
 }
 
@@ -99,9 +111,17 @@ function store(F, self, key, value) {
 /** A new Quat of the rotation argument, each component finite as an f32. */
 function rotationOf(F, rotation) {
   readQ(F, "rotation", rotation);
-  const r = [qx, qy, qz, qw];
-  for (let i = 0; i < 4; i++) finite32(F, `rotation.${"xyzw"[i]}`, r[i]);
-  return new Quat(r[0], r[1], r[2], r[3]);
+  const x = qx;
+  const y = qy;
+  const z = qz;
+  const w = qw;
+  if (!(Number.isFinite(Math.fround(x)) && Number.isFinite(Math.fround(y)) && Number.isFinite(Math.fround(z)) && Number.isFinite(Math.fround(w)))) {
+    finite32(F, "rotation.x", x);
+    finite32(F, "rotation.y", y);
+    finite32(F, "rotation.z", z);
+    finite32(F, "rotation.w", w);
+  }
+  return new Quat(x, y, z, w);
 }
 
 function notTrs(F, self) {
@@ -173,14 +193,14 @@ export class Trs {
     const F = "Trs.copy";
     if (this === null || typeof this !== "object") notTrs(F, this);
     readT(F, "other", other);
-    const v = Array.from(T);
+    const v = Array.from(T.subarray(0, 10));
     return build(this, F, v.slice(0, 3), { x: v[3], y: v[4], z: v[5], w: v[6] }, v.slice(7, 10));
   }
 
   /** A copy (with its own arrays). */
   clone() {
     readT("Trs.clone", "this", this);
-    const v = Array.from(T);
+    const v = Array.from(T.subarray(0, 10));
     return build(Object.create(Trs.prototype), "Trs.clone", v.slice(0, 3), { x: v[3], y: v[4], z: v[5], w: v[6] }, v.slice(7, 10));
   }
 
@@ -211,13 +231,13 @@ export class Trs {
 
   /** The product `this * other` (`other` first) as a Trs; throws (code `"SHEAR"`) when it is not one. */
   mul(other, out = undefined) {
-    return pair(this, "Trs.mul", 0, other, 0, out);
+    return pair(this, "Trs.mul", MUL, other, 0, out);
   }
 
   /** `this * other` as a Trs, or `null` when the product has shear or is singular (Rust: `Trs::try_mul`). */
   tryMul(other, out = undefined) {
     try {
-      return pair(this, "Trs.tryMul", 0, other, 0, out);
+      return pair(this, "Trs.tryMul", MUL, other, 0, out);
     } catch (e) {
       if (e.code === "SHEAR" || e.code === "SINGULAR") return null;
       throw e;
@@ -227,17 +247,16 @@ export class Trs {
   /** The exact product `this * other` as a column-major matrix, shear and all. */
   mulMatrix(other, out = undefined) {
     const F = "Trs.mulMatrix";
-    readT(F, "this", this);
-    const a = Array.from(T);
-    readT(F, "other", other);
+    readT(F, "this", this, 0);
+    readT(F, "other", other, 10);
     const o = O();
-    if (raw.trs_pair(1, ...a, ...T, 0) !== 0) throw fail(F);
+    if (rawPair(MUL_MATRIX, 0) !== 0) throw fail(F);
     return result(F, out, o, 16);
   }
 
   /** Interpolates to `other`: translation and scale linearly, rotation by slerp. */
   lerp(other, t, out = undefined) {
-    return pair(this, "Trs.lerp", 2, other, finite32("Trs.lerp", "t", t), out);
+    return pair(this, "Trs.lerp", LERP, other, finite32("Trs.lerp", "t", t), out);
   }
 
   /** `R (S p) + T` for the point (`x, y, z` or `[x, y, z]`), a new Float32Array(3) or into `out`. */
@@ -253,11 +272,11 @@ export class Trs {
   /** Whether translation, rotation and scale are each within `epsilon` (default 1e-6) component-wise. */
   equals(other, epsilon = 1e-6) {
     const F = "Trs.equals";
-    readT(F, "this", this);
-    const a = Array.from(T);
-    readT(F, "other", other);
+    readT(F, "this", this, 0);
+    readT(F, "other", other, 10);
     if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
-    return a.every((x, i) => Math.abs(x - T[i]) <= epsilon);
+    for (let i = 0; i < 10; i++) if (!(Math.abs(T[i] - T[10 + i]) <= epsilon)) return false;
+    return true;
   }
 
   /** `{translation: [..], rotation: [..], scale: [..]}` of plain arrays, for `JSON.stringify`. */
@@ -274,51 +293,82 @@ export class Trs {
   }
 }
 
-// What `raw.trs_single` computes (see crates/nodrift-wasm/src/trs.rs).
+// What `raw.trs_single` and `raw.trs_pair` compute (see crates/nodrift-wasm/src/trs.rs).
 const TO_MAT4 = 0;
 const INVERSE_MATRIX = 1;
 const INVERSE = 2;
+const MUL = 0;
+const MUL_MATRIX = 1;
+const LERP = 2;
 
-/** `raw.trs_single(op)` of `self`: the result area. */
+/** `raw.trs_single(op)` of the transform in `T[0..10]`. */
+function rawSingle(op) {
+  return raw.trs_single(op, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]);
+}
+
+/** `raw.trs_pair(op)` of the transforms in `T[0..10]` and `T[10..20]`. */
+function rawPair(op, t) {
+  return raw.trs_pair(
+    op, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9],
+    T[10], T[11], T[12], T[13], T[14], T[15], T[16], T[17], T[18], T[19], t,
+  );
+}
+
+/** `raw.trs_single(op)` of `self`: the result area (the operations with no JS kernel). */
 function single(self, F, op) {
   readT(F, "this", self);
   const o = O();
-  if (raw.trs_single(op, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9]) !== 0) throw fail(F);
+  if (rawSingle(op) !== 0) throw fail(F);
   return o;
 }
 
 function inverse(self, F, out) {
-  return give(F, out, single(self, F, INVERSE));
+  readT(F, "this", self);
+  if (!trsInverse(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9])) twin(F, (O(), rawSingle(INVERSE)), 10);
+  return give(F, out);
 }
 
 function matrixOf(self, F, op, out) {
-  return result(F, out, single(self, F, op), 16);
+  if (op !== TO_MAT4) return result(F, out, single(self, F, op), 16);
+  readT(F, "this", self);
+  if (!trsToMat4(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9])) twin(F, (O(), rawSingle(TO_MAT4)), 16);
+  return result(F, out, K, 16);
 }
 
 function pair(self, F, op, other, t, out) {
-  readT(F, "this", self);
-  const a = Array.from(T);
-  readT(F, "other", other);
-  const o = O();
-  if (raw.trs_pair(op, ...a, ...T, t) !== 0) throw fail(F);
-  return give(F, out, o);
+  readT(F, "this", self, 0);
+  readT(F, "other", other, 10);
+  const ok = op === MUL
+    ? trsMul(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], T[10], T[11], T[12], T[13], T[14], T[15], T[16], T[17], T[18], T[19])
+    : trsLerp(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], T[10], T[11], T[12], T[13], T[14], T[15], T[16], T[17], T[18], T[19], t);
+  if (!ok) twin(F, (O(), rawPair(op, t)), 10);
+  return give(F, out);
 }
 
 function transform(self, F, point, a, b, c, d) {
   const used = readV(F, point ? "point" : "vector", a, b, c);
   const out = used === 3 ? d : b;
-  const p = [vx, vy, vz];
+  const x = vx;
+  const y = vy;
+  const z = vz;
   readT(F, "this", self);
-  const o = O();
-  if (raw.trs_transform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], p[0], p[1], p[2]) !== 0) throw fail(F);
-  return result(F, out, o, 3);
+  if (!trsTransform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], x, y, z)) {
+    twin(F, (O(), raw.trs_transform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], x, y, z)), 3);
+  }
+  if (out === undefined) {
+    const v = new F32(3);
+    v[0] = K[0];
+    v[1] = K[1];
+    v[2] = K[2];
+    return v;
+  }
+  return result(F, out, K, 3);
 }
 
 function decomposeAs(F, m) {
   putMatrix(F, "m", m, 16);
-  const o = O();
-  if (raw.trs_from_mat4() !== 0) throw fail(F);
-  return give(F, undefined, o);
+  twin(F, (O(), raw.trs_from_mat4()), 10);
+  return give(F, undefined);
 }
 
 /** Decomposes an affine column-major matrix into a `Trs`; the same as `Trs.fromMat4`. */
@@ -330,8 +380,8 @@ export function decompose(m) {
 export function decomposePolar(m) {
   const F = "decomposePolar";
   putMatrix(F, "m", m, 16);
-  const o = O();
-  if (raw.trs_decompose_polar() !== 0) throw fail(F);
-  return { trs: give(F, undefined, o), residual: o[10] };
+  twin(F, (O(), raw.trs_decompose_polar()), 11);
+  const residual = K[10];
+  return { trs: give(F, undefined), residual };
 }
 

@@ -1,0 +1,925 @@
+// The value operations that run in JS: each one the core's own formula, operation for
+// operation, so that it gives the core's bits (see "Where the math runs" in docs/design.md).
+//
+// Why this works: JS numbers are f64, the core's f64 arithmetic is plain IEEE (no fused
+// multiply-add, no reassociation), and `Math.fround` is exact f32 rounding. An f32 operation
+// is one f64 operation rounded by `fround` (f64 holds the exact product of two f32, and for
+// +, -, * , / and sqrt, rounding first to f64 and then to f32 gives the correctly rounded
+// f32: f64 has more than 2 x 24 + 2 bits). Trigonometry uses the ports of the core's own
+// fdlibm kernels below (`sinCos`, `atan2`), never `Math.sin`-style builtins, which engines
+// implement differently.
+//
+// Every kernel takes plain numbers, rounds them to f32 as the wasm boundary does, writes its
+// results into `K` and returns `true`; it returns `false`, writing nothing the caller may
+// read, where the core would fail or take a path that is not ported (huge angles, slerp
+// inputs the series cannot take, a TRS product that must be decomposed). The caller then
+// calls the wasm twin, which gives the result or the error. So a kernel and its twin never
+// disagree on which inputs succeed.
+//
+// Each kernel names its twin (the raw export of crates/nodrift-wasm and the core function
+// behind it) in the line above it; tests/js/twins.test.mjs holds every export of this file to
+// its twin, bit for bit, and fails for an export it does not know.
+import { EULER_PERMUTATIONS, SLERP_SERIES } from "./wasm.js";
+
+const fr = Math.fround;
+const abs = Math.abs;
+const sqrt = Math.sqrt;
+const isFinite = Number.isFinite;
+const PI = Math.PI;
+const FRAC_PI_2 = PI / 2;
+const FRAC_PI_4 = PI / 4;
+
+/** The results of the last kernel (read them at once: the next kernel overwrites them). */
+export const K = new Float64Array(16);
+
+// ---------------------------------------------------------------------------------------------
+// fdlibm's sin, cos and atan2: ports of crates/nodrift/src/fmath.rs, constant for constant.
+
+const S1 = -1.66666666666666324348e-1;
+const S2 = 8.33333333332248946124e-3;
+const S3 = -1.98412698298579493134e-4;
+const S4 = 2.75573137070700676789e-6;
+const S5 = -2.50507602534068634195e-8;
+const S6 = 1.58969099521155010221e-10;
+const C1 = 4.16666666666666019037e-2;
+const C2 = -1.38888888888741095749e-3;
+const C3 = 2.48015872894767294178e-5;
+const C4 = -2.75573143513906633035e-7;
+const C5 = 2.08757232129817482790e-9;
+const C6 = -1.13596475577881948265e-11;
+const PIO2_1 = 1.57079632673412561417;
+const PIO2_2 = 6.07710050630396597660e-11;
+const PIO2_2T = 2.02226624879595063154e-21;
+const REDUCE_MAX = 1e5;
+const TWO_OVER_PI = 2 / PI;
+
+/** `x` rounded to the nearest integer, ties to even (Rust's `round_ties_even`). */
+function roundTiesEven(x) {
+  const r = Math.round(x); // ties towards +infinity
+  return r - x === 0.5 && r % 2 !== 0 ? r - 1 : r;
+}
+
+let sinOut = 0;
+let cosOut = 1;
+
+/** `fmath::sin_cos` into `sinOut`, `cosOut`; false where the core calls the standard library. */
+function sinCos(x) {
+  if (!(abs(x) <= REDUCE_MAX)) return false;
+  const k = roundTiesEven(x * TWO_OVER_PI);
+  const r = x - k * PIO2_1 - k * PIO2_2 - k * PIO2_2T;
+  const z = r * r;
+  const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+  const c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+  const q = ((k % 4) + 4) % 4;
+  if (q === 0) {
+    sinOut = s;
+    cosOut = c;
+  } else if (q === 1) {
+    sinOut = c;
+    cosOut = -s;
+  } else if (q === 2) {
+    sinOut = -s;
+    cosOut = -c;
+  } else {
+    sinOut = -c;
+    cosOut = s;
+  }
+  return true;
+}
+
+// The core's ATAN_HI[0], ATAN_LO[0, 1, 3] (ATAN_HI[1] is pi/4; index 2 is never selected).
+const ATAN_HI0 = 4.63647609000806093515e-1;
+const ATAN_LO0 = 2.26987774529616870924e-17;
+const ATAN_LO1 = 3.06161699786838301793e-17;
+const ATAN_LO3 = 6.12323399573676603587e-17;
+const AT0 = 3.33333333333329318027e-1;
+const AT1 = -1.99999999998764832476e-1;
+const AT2 = 1.42857142725034663711e-1;
+const AT3 = -1.11111104054623557880e-1;
+const AT4 = 9.09088713343650656196e-2;
+const AT5 = -7.69187620504482999495e-2;
+const AT6 = 6.66107313738753120669e-2;
+const AT7 = -5.83357013379057348645e-2;
+const AT8 = 4.97687799461593236017e-2;
+const AT9 = -3.65315727442169155270e-2;
+const AT10 = 1.62858201153657823623e-2;
+
+/** `fmath::atan_unit`: `atan(x)` for `0 <= x <= 1`. */
+function atanUnit(x0) {
+  let id = -1;
+  let x = x0;
+  if (x0 < 0.4375) {
+    id = -1;
+  } else if (x0 < 0.6875) {
+    id = 0;
+    x = (2.0 * x0 - 1.0) / (2.0 + x0);
+  } else {
+    id = 1;
+    x = (x0 - 1.0) / (x0 + 1.0);
+  }
+  const z = x * x;
+  const w = z * z;
+  const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
+  const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
+  if (id < 0) return x - x * (s1 + s2);
+  return id === 0 ? ATAN_HI0 - (x * (s1 + s2) - ATAN_LO0 - x) : FRAC_PI_4 - (x * (s1 + s2) - ATAN_LO1 - x);
+}
+
+/** `fmath::atan2` for finite arguments (the zeros as C99 Annex F and the core's libm give them). */
+function atan2(y, x) {
+  const ay = abs(y);
+  const ax = abs(x);
+  if (ay === 0) {
+    // atan2(+-0, x): +-0 for x > 0 or +0, +-pi for x < 0 or -0.
+    const negX = x < 0 || (x === 0 && 1 / x < 0);
+    return negX ? (1 / y < 0 ? -PI : PI) : y;
+  }
+  if (ax === 0) return y < 0 ? -FRAC_PI_2 : FRAC_PI_2;
+  let a = ay <= ax ? atanUnit(ay / ax) : FRAC_PI_2 - atanUnit(ax / ay) + ATAN_LO3;
+  if (x < 0) a = PI - a + 2.0 * ATAN_LO3;
+  return y < 0 ? -a : a;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Quaternions (crates/nodrift/src/quat.rs, interp.rs, euler.rs).
+
+/** Whether four numbers are all finite. */
+function finite4(x, y, z, w) {
+  return isFinite(x) && isFinite(y) && isFinite(z) && isFinite(w);
+}
+
+// twin: quat_pair(MUL) -> nodrift::quat::mul
+export function quatMul(ax, ay, az, aw, bx, by, bz, bw) {
+  const x0 = fr(ax);
+  const y0 = fr(ay);
+  const z0 = fr(az);
+  const w0 = fr(aw);
+  const x1 = fr(bx);
+  const y1 = fr(by);
+  const z1 = fr(bz);
+  const w1 = fr(bw);
+  if (!finite4(x0, y0, z0, w0) || !finite4(x1, y1, z1, w1)) return false;
+  const x = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
+  const y = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
+  const z = w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1;
+  const w = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1;
+  const n = x * x + y * y + z * z + w * w;
+  let k;
+  if (abs(n - 1.0) < 1e-4) k = 1.5 - 0.5 * n;
+  else if (n > 0.0) k = 1.0 / sqrt(n);
+  else return false;
+  K[0] = fr(x * k);
+  K[1] = fr(y * k);
+  K[2] = fr(z * k);
+  K[3] = fr(w * k);
+  return true;
+}
+
+/** glam's f32 `Quat * Quat` as its SIMD128 code computes it (lane by lane) into `K[at..]`. */
+function hamiltonF32(ax, ay, az, aw, bx, by, bz, bw, at) {
+  K[at] = fr(fr(fr(aw * bx) + fr(ax * bw)) + fr(fr(ay * bz) - fr(az * by)));
+  K[at + 1] = fr(fr(fr(aw * by) - fr(ax * bz)) + fr(fr(ay * bw) + fr(az * bx)));
+  K[at + 2] = fr(fr(fr(aw * bz) + fr(ax * by)) + fr(fr(az * bw) - fr(ay * bx)));
+  K[at + 3] = fr(fr(fr(aw * bw) - fr(ax * bx)) + fr(-fr(ay * by) - fr(az * bz)));
+}
+
+// twin: quat_pair(HAMILTON) -> nodrift::quat::hamilton (glam's `*`)
+export function quatHamilton(ax, ay, az, aw, bx, by, bz, bw) {
+  const x0 = fr(ax);
+  const y0 = fr(ay);
+  const z0 = fr(az);
+  const w0 = fr(aw);
+  const x1 = fr(bx);
+  const y1 = fr(by);
+  const z1 = fr(bz);
+  const w1 = fr(bw);
+  if (!finite4(x0, y0, z0, w0) || !finite4(x1, y1, z1, w1)) return false;
+  hamiltonF32(x0, y0, z0, w0, x1, y1, z1, w1, 0);
+  return finite4(K[0], K[1], K[2], K[3]);
+}
+
+// twin: quat_pair(DOT) -> nodrift::quat::dot (K[0], f64)
+export function quatDot(ax, ay, az, aw, bx, by, bz, bw) {
+  const x0 = fr(ax);
+  const y0 = fr(ay);
+  const z0 = fr(az);
+  const w0 = fr(aw);
+  const x1 = fr(bx);
+  const y1 = fr(by);
+  const z1 = fr(bz);
+  const w1 = fr(bw);
+  if (!finite4(x0, y0, z0, w0) || !finite4(x1, y1, z1, w1)) return false;
+  K[0] = x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1;
+  return true;
+}
+
+// twin: quat_pair(EQUALS) -> glam's `Quat::abs_diff_eq` (K[0]: 1 or 0)
+export function quatEquals(ax, ay, az, aw, bx, by, bz, bw, epsilon) {
+  const e = fr(epsilon);
+  K[0] =
+    abs(fr(fr(ax) - fr(bx))) <= e && abs(fr(fr(ay) - fr(by))) <= e && abs(fr(fr(az) - fr(bz))) <= e &&
+    abs(fr(fr(aw) - fr(bw))) <= e ? 1 : 0;
+  return true;
+}
+
+/** `quat::unit_f64` into `ux..uw`; false for a non-finite or zero quaternion. */
+let ux = 0;
+let uy = 0;
+let uz = 0;
+let uw = 1;
+function unitF64(x, y, z, w) {
+  if (!finite4(x, y, z, w)) return false;
+  const len = sqrt(x * x + y * y + z * z + w * w);
+  if (len === 0) return false;
+  ux = x / len;
+  uy = y / len;
+  uz = z / len;
+  uw = w / len;
+  return true;
+}
+
+/** `2 atan2(|v|, |w|)` of `a^-1 b` for unit f64 quaternions: `quat::angle_between_f64`. */
+function angleBetweenF64(ax, ay, az, aw, bx, by, bz, bw) {
+  // conjugate(a) * b, glam's DQuat product.
+  const x0 = -ax;
+  const y0 = -ay;
+  const z0 = -az;
+  const dx = aw * bx + x0 * bw + y0 * bz - z0 * by;
+  const dy = aw * by - x0 * bz + y0 * bw + z0 * bx;
+  const dz = aw * bz + x0 * by - y0 * bx + z0 * bw;
+  const dw = aw * bw - x0 * bx - y0 * by - z0 * bz;
+  return 2.0 * atan2(sqrt(dx * dx + dy * dy + dz * dz), abs(dw));
+}
+
+// twin: quat_pair(ANGLE) -> nodrift::quat::angle_between (K[0], f32)
+export function quatAngleTo(ax, ay, az, aw, bx, by, bz, bw) {
+  if (!unitF64(fr(ax), fr(ay), fr(az), fr(aw))) return false;
+  const x0 = ux;
+  const y0 = uy;
+  const z0 = uz;
+  const w0 = uw;
+  if (!unitF64(fr(bx), fr(by), fr(bz), fr(bw))) return false;
+  K[0] = fr(angleBetweenF64(x0, y0, z0, w0, ux, uy, uz, uw));
+  return true;
+}
+
+// twin: quat_conjugate -> nodrift::quat::conjugate (glam's f32 conjugate)
+export function quatConjugate(x, y, z, w) {
+  const a = fr(x);
+  const b = fr(y);
+  const c = fr(z);
+  const d = fr(w);
+  if (!finite4(a, b, c, d)) return false;
+  K[0] = -a;
+  K[1] = -b;
+  K[2] = -c;
+  K[3] = d;
+  return true;
+}
+
+// twin: quat_inverse -> nodrift::quat::inverse
+export function quatInverse(x, y, z, w) {
+  const a = fr(x);
+  const b = fr(y);
+  const c = fr(z);
+  const d = fr(w);
+  if (!finite4(a, b, c, d)) return false;
+  const n = a * a + b * b + c * c + d * d;
+  if (n === 0 || !isFinite(n)) return false;
+  const r = 1.0 / n;
+  const ix = fr(-a * r);
+  const iy = fr(-b * r);
+  const iz = fr(-c * r);
+  const iw = fr(d * r);
+  if (!finite4(ix, iy, iz, iw)) return false;
+  K[0] = ix;
+  K[1] = iy;
+  K[2] = iz;
+  K[3] = iw;
+  return true;
+}
+
+// twin: quat_normalize -> nodrift::quat::normalize
+export function quatNormalize(x, y, z, w) {
+  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  K[0] = fr(ux);
+  K[1] = fr(uy);
+  K[2] = fr(uz);
+  K[3] = fr(uw);
+  return true;
+}
+
+// twin: quat_length -> nodrift::quat::length (K[0], f64)
+export function quatLength(x, y, z, w) {
+  const a = fr(x);
+  const b = fr(y);
+  const c = fr(z);
+  const d = fr(w);
+  if (!finite4(a, b, c, d)) return false;
+  K[0] = sqrt(a * a + b * b + c * c + d * d);
+  return true;
+}
+
+/** glam's `DQuat * DVec3` (`mul_vec3`) of any f64 quaternion, into `K[at..at + 3]` (f64). */
+function rotateF64(qx, qy, qz, qw, vx, vy, vz, at) {
+  const b2 = qx * qx + qy * qy + qz * qz;
+  const k1 = qw * qw - b2;
+  const d = (vx * qx + vy * qy + vz * qz) * 2.0;
+  const k3 = qw * 2.0;
+  const cx = qy * vz - vy * qz;
+  const cy = qz * vx - vz * qx;
+  const cz = qx * vy - vx * qy;
+  K[at] = vx * k1 + qx * d + cx * k3;
+  K[at + 1] = vy * k1 + qy * d + cy * k3;
+  K[at + 2] = vz * k1 + qz * d + cz * k3;
+}
+
+// twin: quat_rotate_vec3 -> nodrift::quat::rotate_vec3
+export function quatRotateVec3(x, y, z, w, vx, vy, vz) {
+  const a = fr(vx);
+  const b = fr(vy);
+  const c = fr(vz);
+  if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return false;
+  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  rotateF64(ux, uy, uz, uw, a, b, c, 0);
+  const rx = fr(K[0]);
+  const ry = fr(K[1]);
+  const rz = fr(K[2]);
+  if (!isFinite(rx) || !isFinite(ry) || !isFinite(rz)) return false;
+  K[0] = rx;
+  K[1] = ry;
+  K[2] = rz;
+  return true;
+}
+
+/** glam's `DMat3::from_quat` of a unit f64 quaternion, rounded to f32, column-major into K. */
+function mat3F64(x, y, z, w, four) {
+  const x2 = x + x;
+  const y2 = y + y;
+  const z2 = z + z;
+  const xx = x * x2;
+  const xy = x * y2;
+  const xz = x * z2;
+  const yy = y * y2;
+  const yz = y * z2;
+  const zz = z * z2;
+  const wx = w * x2;
+  const wy = w * y2;
+  const wz = w * z2;
+  const s = four ? 4 : 3;
+  K[0] = fr(1.0 - (yy + zz));
+  K[1] = fr(xy + wz);
+  K[2] = fr(xz - wy);
+  K[s] = fr(xy - wz);
+  K[s + 1] = fr(1.0 - (xx + zz));
+  K[s + 2] = fr(yz + wx);
+  K[2 * s] = fr(xz + wy);
+  K[2 * s + 1] = fr(yz - wx);
+  K[2 * s + 2] = fr(1.0 - (xx + yy));
+  if (four) {
+    K[3] = 0;
+    K[7] = 0;
+    K[11] = 0;
+    K[12] = 0;
+    K[13] = 0;
+    K[14] = 0;
+    K[15] = 1;
+  }
+}
+
+// twin: quat_to_mat3 -> nodrift::quat::to_mat3
+export function quatToMat3(x, y, z, w) {
+  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  mat3F64(ux, uy, uz, uw, false);
+  return true;
+}
+
+// twin: quat_to_mat4 -> Mat4::from_mat3(nodrift::quat::to_mat3)
+export function quatToMat4(x, y, z, w) {
+  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  mat3F64(ux, uy, uz, uw, true);
+  return true;
+}
+
+// twin: quat_from_axis_angle -> nodrift::quat::from_axis_angle
+export function quatFromAxisAngle(ax, ay, az, angle) {
+  const a = fr(ax);
+  const b = fr(ay);
+  const c = fr(az);
+  const t = fr(angle);
+  if (!isFinite(a) || !isFinite(b) || !isFinite(c) || !isFinite(t)) return false;
+  const len = sqrt(a * a + b * b + c * c);
+  if (len === 0) return false;
+  if (!sinCos(t * 0.5)) return false;
+  K[0] = fr((a / len) * sinOut);
+  K[1] = fr((b / len) * sinOut);
+  K[2] = fr((c / len) * sinOut);
+  K[3] = fr(cosOut);
+  return true;
+}
+
+/** The DQuat product `(ax..aw) * (bx..bw)` (glam's f64 formula) into `px..pw`. */
+let px = 0;
+let py = 0;
+let pz = 0;
+let pw = 1;
+function mulF64(x0, y0, z0, w0, x1, y1, z1, w1) {
+  px = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
+  py = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
+  pz = w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1;
+  pw = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1;
+}
+
+// Elementary rotations of `fromEuler`: sin and cos of each half angle, by axis.
+const E = new Float64Array(12);
+
+/** The elementary rotation `i` (0-2) of `order` at `angle` into E[4i..]; false for a huge angle. */
+function elementary(i, axis, angle) {
+  if (!sinCos(angle * 0.5)) return false;
+  const at = 4 * i;
+  E[at] = 0;
+  E[at + 1] = 0;
+  E[at + 2] = 0;
+  E[at + axis] = sinOut;
+  E[at + 3] = cosOut;
+  return true;
+}
+
+// twin: quat_from_euler -> nodrift::euler::try_from_euler
+export function quatFromEuler(a, b, c, order) {
+  const p = EULER_PERMUTATIONS[order];
+  if (p === undefined) return false;
+  const x = fr(a);
+  const y = fr(b);
+  const z = fr(c);
+  if (!isFinite(x) || !isFinite(y) || !isFinite(z)) return false;
+  if (!elementary(0, p.axes[0], x) || !elementary(1, p.axes[1], y) || !elementary(2, p.axes[2], z)) return false;
+  if (p.extrinsic) {
+    mulF64(E[8], E[9], E[10], E[11], E[4], E[5], E[6], E[7]);
+    mulF64(px, py, pz, pw, E[0], E[1], E[2], E[3]);
+  } else {
+    mulF64(E[0], E[1], E[2], E[3], E[4], E[5], E[6], E[7]);
+    mulF64(px, py, pz, pw, E[8], E[9], E[10], E[11]);
+  }
+  K[0] = fr(px);
+  K[1] = fr(py);
+  K[2] = fr(pz);
+  K[3] = fr(pw);
+  return true;
+}
+
+/** `x` wrapped into `[-pi, pi]` as `euler::to_euler_f64` does. */
+function wrap(x) {
+  if (x > PI) return x - 2.0 * PI;
+  if (x < -PI) return x + 2.0 * PI;
+  return x;
+}
+
+// twin: quat_to_euler -> nodrift::euler::to_euler
+export function quatToEuler(x, y, z, w, order) {
+  const p = EULER_PERMUTATIONS[order];
+  if (p === undefined) return false;
+  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  // quat::canonical_f64: the hemisphere w >= 0; at w = 0 the first non-zero component > 0.
+  let qx = ux;
+  let qy = uy;
+  let qz = uz;
+  let qw = uw;
+  const leading = qx !== 0 ? qx : qy !== 0 ? qy : qz !== 0 ? qz : 0;
+  if (qw < 0 || (qw === 0 && leading < 0)) {
+    qx = -qx;
+    qy = -qy;
+    qz = -qz;
+    qw = -qw;
+  }
+  // euler::permuted
+  const vi = p.i === 0 ? qx : p.i === 1 ? qy : qz;
+  const vj = p.j === 0 ? qx : p.j === 1 ? qy : qz;
+  const vk = p.k === 0 ? qx : p.k === 1 ? qy : qz;
+  const sign = p.sign;
+  let pa;
+  let pb;
+  let pc;
+  let pd;
+  if (p.proper) {
+    pa = qw;
+    pb = vi;
+    pc = vj;
+    pd = vk * sign;
+  } else {
+    pa = qw - vj;
+    pb = vi + vk * sign;
+    pc = vj + qw;
+    pd = vk * sign - vi;
+  }
+  // euler::to_euler_f64
+  const ab = sqrt(pa * pa + pb * pb);
+  const cd = sqrt(pc * pc + pd * pd);
+  let middle = 2.0 * atan2(cd, ab);
+  const halfSum = atan2(pb, pa);
+  const halfDiff = atan2(pd, pc);
+  const ext = p.extrinsic;
+  let first;
+  let third;
+  if (cd === 0) {
+    if (ext) {
+      first = 2.0 * halfSum;
+      third = 0.0;
+    } else {
+      first = 0.0;
+      third = 2.0 * halfSum;
+    }
+  } else if (ab === 0) {
+    if (ext) {
+      first = -2.0 * halfDiff;
+      third = 0.0;
+    } else {
+      first = 0.0;
+      third = 2.0 * halfDiff;
+    }
+  } else {
+    first = halfSum - halfDiff;
+    third = halfSum + halfDiff;
+  }
+  if (!p.proper) {
+    third *= sign;
+    middle -= FRAC_PI_2;
+  }
+  if (!ext) {
+    const t = first;
+    first = third;
+    third = t;
+  }
+  K[0] = fr(wrap(first));
+  K[1] = fr(middle);
+  K[2] = fr(wrap(third));
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Slerp: the polynomial path of crates/nodrift/src/batch/slerp.rs for one pair (`slerp_one`),
+// in f32 as its lanes compute it, then normalized in f64.
+
+const TINY = fr(1e-18);
+const HUGE = fr(1e18);
+const TERMS = 16;
+// p_k for s = 1 - t (PD) and s = t (PT), k = 0..16.
+const PD = new Float64Array(TERMS + 1);
+const PT = new Float64Array(TERMS + 1);
+
+/** `Weights::new`'s coefficients `p_k` for `s2 = s²` into `p`. */
+function weights(p, s2) {
+  const u = SLERP_SERIES.u;
+  const v = SLERP_SERIES.v;
+  p[0] = 1;
+  for (let i = 0; i < TERMS; i++) p[i + 1] = fr(p[i] * fr(fr(u[i] * s2) - v[i]));
+}
+
+/** `Powers::poly`: `sum p[k] y^k` by Estrin's scheme, in f32. */
+function poly(p, y, y2, y4, y8, y16) {
+  const a0 = fr(p[0] + fr(p[1] * y));
+  const a1 = fr(p[2] + fr(p[3] * y));
+  const a2 = fr(p[4] + fr(p[5] * y));
+  const a3 = fr(p[6] + fr(p[7] * y));
+  const a4 = fr(p[8] + fr(p[9] * y));
+  const a5 = fr(p[10] + fr(p[11] * y));
+  const a6 = fr(p[12] + fr(p[13] * y));
+  const a7 = fr(p[14] + fr(p[15] * y));
+  const b0 = fr(a0 + fr(a1 * y2));
+  const b1 = fr(a2 + fr(a3 * y2));
+  const b2 = fr(a4 + fr(a5 * y2));
+  const b3 = fr(a6 + fr(a7 * y2));
+  const c0 = fr(b0 + fr(b1 * y4));
+  const c1 = fr(b2 + fr(b3 * y4));
+  return fr(fr(c0 + fr(c1 * y8)) + fr(p[TERMS] * y16));
+}
+
+/** The f32 dot product of `F32x4::dot4`. */
+function dot4f(ax, ay, az, aw, bx, by, bz, bw) {
+  return fr(fr(fr(fr(ax * bx) + fr(ay * by)) + fr(az * bz)) + fr(aw * bw));
+}
+
+// twin: quat_interp(SLERP) -> nodrift::interp::slerp
+export function quatSlerp(ax0, ay0, az0, aw0, bx0, by0, bz0, bw0, t0) {
+  const ax = fr(ax0);
+  const ay = fr(ay0);
+  const az = fr(az0);
+  const aw = fr(aw0);
+  const bx = fr(bx0);
+  const by = fr(by0);
+  const bz = fr(bz0);
+  const bw = fr(bw0);
+  const t = fr(t0);
+  // Weights::new: the series holds for t in [0, 1] (written so that NaN fails). Before init
+  // the series is not read yet: the caller's wasm call then reports that.
+  if (!(0 <= t && t <= 1) || SLERP_SERIES.u.length !== TERMS) return false;
+  // prepare
+  const la = fr(sqrt(dot4f(ax, ay, az, aw, ax, ay, az, aw)));
+  const lb = fr(sqrt(dot4f(bx, by, bz, bw, bx, by, bz, bw)));
+  if (!(TINY < la && TINY < lb && la < HUGE && lb < HUGE)) return false;
+  const d = dot4f(ax, ay, az, aw, bx, by, bz, bw);
+  const lab = fr(la * lb);
+  // slerp_one's idle lanes are zero, so the kernel always takes the hemisphere from the f64 dot.
+  const sign = ax * bx + ay * by + az * bz + aw * bw < 0 ? -1 : 1;
+  const r = fr(1 / lab);
+  let xc = fr(fr(sign * d) * r);
+  xc = xc < 0 ? 0 : xc; // pmax(x, 0)
+  xc = 1 < xc ? 1 : xc; // pmin(x, 1)
+  const ia = fr(lb * r);
+  const ib = fr(fr(sign * la) * r);
+  const y = fr(xc - 1);
+  // Weights
+  const dd = fr(1 - t);
+  weights(PD, fr(dd * dd));
+  weights(PT, fr(t * t));
+  // blend
+  const y2 = fr(y * y);
+  const y4 = fr(y2 * y2);
+  const y8 = fr(y4 * y4);
+  const y16 = fr(y8 * y8);
+  const ad = poly(PD, y, y2, y4, y8, y16);
+  const at = poly(PT, y, y2, y4, y8, y16);
+  const wa = fr(fr(ad * dd) * ia);
+  const wb = fr(fr(at * t) * ib);
+  const qx = fr(fr(ax * wa) + fr(bx * wb));
+  const qy = fr(fr(ay * wa) + fr(by * wb));
+  const qz = fr(fr(az * wa) + fr(bz * wb));
+  const qw = fr(fr(aw * wa) + fr(bw * wb));
+  // Normalized in f64.
+  const len = sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
+  if (!(isFinite(len) && len > 0.5)) return false;
+  K[0] = fr(qx / len);
+  K[1] = fr(qy / len);
+  K[2] = fr(qz / len);
+  K[3] = fr(qw / len);
+  return true;
+}
+
+// twin: quat_interp(NLERP) -> nodrift::interp::nlerp
+export function quatNlerp(ax, ay, az, aw, bx, by, bz, bw, t0) {
+  const t = fr(t0);
+  if (!isFinite(t)) return false;
+  if (!unitF64(fr(ax), fr(ay), fr(az), fr(aw))) return false;
+  const x0 = ux;
+  const y0 = uy;
+  const z0 = uz;
+  const w0 = uw;
+  if (!unitF64(fr(bx), fr(by), fr(bz), fr(bw))) return false;
+  let x1 = ux;
+  let y1 = uy;
+  let z1 = uz;
+  let w1 = uw;
+  if (x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1 < 0) {
+    x1 = -x1;
+    y1 = -y1;
+    z1 = -z1;
+    w1 = -w1;
+  }
+  const s = 1.0 - t;
+  const x = x0 * s + x1 * t;
+  const y = y0 * s + y1 * t;
+  const z = z0 * s + z1 * t;
+  const w = w0 * s + w1 * t;
+  const len = sqrt(x * x + y * y + z * z + w * w);
+  if (len === 0 || !isFinite(len)) return false;
+  K[0] = fr(x / len);
+  K[1] = fr(y / len);
+  K[2] = fr(z / len);
+  K[3] = fr(w / len);
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Transforms (crates/nodrift/src/trs.rs): ten numbers `tx ty tz rx ry rz rw sx sy sz`.
+
+// twin: trs_single(TO_MAT4) -> nodrift::trs::Trs::to_mat4 (glam's f32 from_scale_rotation_translation)
+export function trsToMat4(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
+  const x = fr(rx);
+  const y = fr(ry);
+  const z = fr(rz);
+  const w = fr(rw);
+  const ax = fr(sx);
+  const ay = fr(sy);
+  const az = fr(sz);
+  const px0 = fr(tx);
+  const py0 = fr(ty);
+  const pz0 = fr(tz);
+  if (!finite4(x, y, z, w) || !isFinite(ax) || !isFinite(ay) || !isFinite(az)) return false;
+  if (!isFinite(px0) || !isFinite(py0) || !isFinite(pz0)) return false;
+  const x2 = fr(x + x);
+  const y2 = fr(y + y);
+  const z2 = fr(z + z);
+  const xx = fr(x * x2);
+  const xy = fr(x * y2);
+  const xz = fr(x * z2);
+  const yy = fr(y * y2);
+  const yz = fr(y * z2);
+  const zz = fr(z * z2);
+  const wx = fr(w * x2);
+  const wy = fr(w * y2);
+  const wz = fr(w * z2);
+  K[0] = fr(fr(1 - fr(yy + zz)) * ax);
+  K[1] = fr(fr(xy + wz) * ax);
+  K[2] = fr(fr(xz - wy) * ax);
+  K[3] = 0 * ax;
+  K[4] = fr(fr(xy - wz) * ay);
+  K[5] = fr(fr(1 - fr(xx + zz)) * ay);
+  K[6] = fr(fr(yz + wx) * ay);
+  K[7] = 0 * ay;
+  K[8] = fr(fr(xz + wy) * az);
+  K[9] = fr(fr(yz - wx) * az);
+  K[10] = fr(fr(1 - fr(xx + yy)) * az);
+  K[11] = 0 * az;
+  K[12] = px0;
+  K[13] = py0;
+  K[14] = pz0;
+  K[15] = 1;
+  for (let i = 0; i < 11; i++) if (!isFinite(K[i])) return false;
+  return true;
+}
+
+/** Whether ten numbers (already f32) are all finite: `Trs::is_finite`. */
+function finite10(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
+  return isFinite(tx) && isFinite(ty) && isFinite(tz) && finite4(rx, ry, rz, rw) && isFinite(sx) && isFinite(sy) && isFinite(sz);
+}
+
+/** `Trs::transform_point` (`point`) or `transform_vector` of f32 inputs, rounded, into K[0..3]. */
+function transformF32(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz, vx, vy, vz, point) {
+  rotateF64(rx, ry, rz, rw, sx * vx, sy * vy, sz * vz, 0);
+  if (point) {
+    K[0] = fr(K[0] + tx);
+    K[1] = fr(K[1] + ty);
+    K[2] = fr(K[2] + tz);
+  } else {
+    K[0] = fr(K[0]);
+    K[1] = fr(K[1]);
+    K[2] = fr(K[2]);
+  }
+}
+
+// twin: trs_transform -> nodrift::trs::Trs::transform_point (point 1) / transform_vector (0)
+export function trsTransform(point, tx, ty, tz, rx, ry, rz, rw, sx, sy, sz, vx, vy, vz) {
+  const a = fr(tx);
+  const b = fr(ty);
+  const c = fr(tz);
+  const x = fr(rx);
+  const y = fr(ry);
+  const z = fr(rz);
+  const w = fr(rw);
+  const s0 = fr(sx);
+  const s1 = fr(sy);
+  const s2 = fr(sz);
+  if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
+  const v0 = fr(vx);
+  const v1 = fr(vy);
+  const v2 = fr(vz);
+  if (!isFinite(v0) || !isFinite(v1) || !isFinite(v2)) return false;
+  transformF32(a, b, c, x, y, z, w, s0, s1, s2, v0, v1, v2, point === 1);
+  return isFinite(K[0]) && isFinite(K[1]) && isFinite(K[2]);
+}
+
+/** `trs::is_identity` */
+function isIdentity(x, y, z, w) {
+  return x === 0 && y === 0 && z === 0 && abs(w) === 1;
+}
+
+/** Whether K[0..10] (a transform just written) is finite: `trs::fits`. */
+function fits10() {
+  for (let i = 0; i < 10; i++) if (!isFinite(K[i])) return false;
+  return true;
+}
+
+// twin: trs_single(INVERSE) -> nodrift::trs::Trs::inverse (closed forms; decomposition in wasm)
+export function trsInverse(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
+  const a = fr(tx);
+  const b = fr(ty);
+  const c = fr(tz);
+  const x = fr(rx);
+  const y = fr(ry);
+  const z = fr(rz);
+  const w = fr(rw);
+  const s0 = fr(sx);
+  const s1 = fr(sy);
+  const s2 = fr(sz);
+  if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
+  if (s0 === 0 || s1 === 0 || s2 === 0) return false;
+  if (s0 === s1 && s1 === s2) {
+    // R^T t in f64 with the f32 conjugate, then scaled by 1 / s in f64.
+    const cx = -x;
+    const cy = -y;
+    const cz = -z;
+    rotateF64(cx, cy, cz, w, a, b, c, 0);
+    const k = 1.0 / s0;
+    const inv = fr(1 / s0);
+    K[0] = fr(-K[0] * k);
+    K[1] = fr(-K[1] * k);
+    K[2] = fr(-K[2] * k);
+    K[3] = cx;
+    K[4] = cy;
+    K[5] = cz;
+    K[6] = w;
+    K[7] = inv;
+    K[8] = inv;
+    K[9] = inv;
+    return fits10();
+  }
+  if (isIdentity(x, y, z, w)) {
+    const i0 = fr(1 / s0);
+    const i1 = fr(1 / s1);
+    const i2 = fr(1 / s2);
+    K[0] = fr(-a * i0);
+    K[1] = fr(-b * i1);
+    K[2] = fr(-c * i2);
+    K[3] = 0;
+    K[4] = 0;
+    K[5] = 0;
+    K[6] = 1;
+    K[7] = i0;
+    K[8] = i1;
+    K[9] = i2;
+    return fits10();
+  }
+  return false;
+}
+
+// twin: trs_pair(MUL) -> nodrift::trs::Trs::try_mul (closed forms; decomposition in wasm)
+export function trsMul(
+  atx, aty, atz, arx, ary, arz, arw, asx, asy, asz, btx, bty, btz, brx, bry, brz, brw, bsx, bsy, bsz,
+) {
+  const a0 = fr(atx);
+  const a1 = fr(aty);
+  const a2 = fr(atz);
+  const ax = fr(arx);
+  const ay = fr(ary);
+  const az = fr(arz);
+  const aw = fr(arw);
+  const as0 = fr(asx);
+  const as1 = fr(asy);
+  const as2 = fr(asz);
+  const b0 = fr(btx);
+  const b1 = fr(bty);
+  const b2 = fr(btz);
+  const bx = fr(brx);
+  const by = fr(bry);
+  const bz = fr(brz);
+  const bw = fr(brw);
+  const bs0 = fr(bsx);
+  const bs1 = fr(bsy);
+  const bs2 = fr(bsz);
+  if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
+  if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
+  if (!((as0 === as1 && as1 === as2) || isIdentity(bx, by, bz, bw))) return false;
+  transformF32(a0, a1, a2, ax, ay, az, aw, as0, as1, as2, b0, b1, b2, true);
+  hamiltonF32(ax, ay, az, aw, bx, by, bz, bw, 3);
+  K[7] = fr(as0 * bs0);
+  K[8] = fr(as1 * bs1);
+  K[9] = fr(as2 * bs2);
+  return fits10();
+}
+
+// twin: trs_pair(LERP) -> nodrift::trs::Trs::lerp
+export function trsLerp(
+  atx, aty, atz, arx, ary, arz, arw, asx, asy, asz, btx, bty, btz, brx, bry, brz, brw, bsx, bsy, bsz, t0,
+) {
+  const a0 = fr(atx);
+  const a1 = fr(aty);
+  const a2 = fr(atz);
+  const ax = fr(arx);
+  const ay = fr(ary);
+  const az = fr(arz);
+  const aw = fr(arw);
+  const as0 = fr(asx);
+  const as1 = fr(asy);
+  const as2 = fr(asz);
+  const b0 = fr(btx);
+  const b1 = fr(bty);
+  const b2 = fr(btz);
+  const bx = fr(brx);
+  const by = fr(bry);
+  const bz = fr(brz);
+  const bw = fr(brw);
+  const bs0 = fr(bsx);
+  const bs1 = fr(bsy);
+  const bs2 = fr(bsz);
+  const t = fr(t0);
+  if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
+  if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
+  if (!quatSlerp(ax, ay, az, aw, bx, by, bz, bw, t)) return false;
+  const qx = K[0];
+  const qy = K[1];
+  const qz = K[2];
+  const qw = K[3];
+  // glam's f32 `Vec3::lerp`: `a * (1 - t) + b * t`.
+  const s = fr(1 - t);
+  K[0] = fr(fr(a0 * s) + fr(b0 * t));
+  K[1] = fr(fr(a1 * s) + fr(b1 * t));
+  K[2] = fr(fr(a2 * s) + fr(b2 * t));
+  K[3] = qx;
+  K[4] = qy;
+  K[5] = qz;
+  K[6] = qw;
+  K[7] = fr(fr(as0 * s) + fr(bs0 * t));
+  K[8] = fr(fr(as1 * s) + fr(bs1 * t));
+  K[9] = fr(fr(as2 * s) + fr(bs2 * t));
+  return fits10();
+}
