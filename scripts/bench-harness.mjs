@@ -47,34 +47,35 @@ export async function interleaveAsync(rounds, names, measure, options) {
   return samples;
 }
 
+/** How far `got[i .. i + len]` is from `ref`'s, in units of `tol` (see `mismatch`). */
+function groupError(ref, got, i, len, quat, tol) {
+  let same = 0;
+  let negated = 0;
+  for (let k = i; k < i + len; k++) {
+    const t = tol * Math.max(1, Math.abs(ref[k]));
+    same = Math.max(same, Math.abs(got[k] - ref[k]) / t);
+    negated = Math.max(negated, Math.abs(got[k] + ref[k]) / t);
+  }
+  const e = quat ? Math.min(same, negated) : same;
+  return e <= Infinity ? e : Infinity; // NaN: Infinity
+}
+
 /**
  * How far `got` is from `ref`, in units of the f32 tolerance `tol` (1e-5 absolute, relative
- * above 1): at most 1 agrees, NaN or a length mismatch gives Infinity. With `quat`, each group
+ * above 1): at most 1 agrees; NaN or a length mismatch gives Infinity. With `quat`, each group
  * of `stride` numbers may also match negated (q and -q are the same rotation).
  */
 export function mismatch(ref, got, { quat = false, stride = ref.length, tol = 1e-5 } = {}) {
   if (got.length !== ref.length) return Infinity;
   let worst = 0;
-  for (let i = 0; i < ref.length; i += stride) {
-    let same = 0;
-    let negated = 0;
-    for (let k = i; k < Math.min(i + stride, ref.length); k++) {
-      const t = tol * Math.max(1, Math.abs(ref[k]));
-      same = Math.max(same, Math.abs(got[k] - ref[k]) / t);
-      negated = Math.max(negated, Math.abs(got[k] + ref[k]) / t);
-    }
-    const e = quat ? Math.min(same, negated) : same;
-    if (!(e <= worst)) worst = Number.isNaN(e) ? Infinity : e;
-  }
+  for (let i = 0; i < ref.length; i += stride) worst = Math.max(worst, groupError(ref, got, i, Math.min(stride, ref.length - i), quat, tol));
   return worst;
 }
 
 /** The index of the first group of `stride` numbers that disagree (see `mismatch`), or -1. */
 export function firstMismatch(ref, got, stride, quat) {
   for (let i = 0; i < ref.length; i += stride) {
-    const a = ref.subarray ? ref.subarray(i, i + stride) : ref.slice(i, i + stride);
-    const b = got.subarray ? got.subarray(i, i + stride) : got.slice(i, i + stride);
-    if (!(mismatch(a, b, { quat }) <= 1)) return i / stride;
+    if (!(groupError(ref, got, i, Math.min(stride, ref.length - i), quat, 1e-5) <= 1)) return i / stride;
   }
   return -1;
 }
