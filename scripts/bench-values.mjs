@@ -384,9 +384,38 @@ export const cases = {
       };
     },
   },
-  // Quat.fromAxisAngle has no `out` (crates/nodrift-wasm/js/quat.js): the new-object form on
-  // both sides; three.js's axis is one reused Vector3.
-  "from-axis-angle": {
+  // The issue's form: into `out` on both sides (three.js's axis one reused Vector3). A build of
+  // dist/ whose Quat.fromAxisAngle takes no `out` fails this case with a clear error.
+  "from-axis-angle-out": {
+    what: ["Quat.fromAxisAngle(x, y, z, angle, out)", "out.setFromAxisAngle(v.set(x, y, z), angle)"], target: 1.25, quat: true, floor: [0, 4],
+    nodrift: ({ Quat }) => {
+      const o = new Quat();
+      if (Quat.fromAxisAngle(1, 0, 0, 1, o) !== o) throw new Error("Quat.fromAxisAngle(x, y, z, angle, out) does not write into `out` in this build of dist/: rebuild it (npm run build)");
+      return (n, i0 = 0) => {
+        let s = 0;
+        for (let i = i0; i < i0 + n; i++) {
+          const j = i & 1023;
+          Quat.fromAxisAngle(AX[j], AY[j], AZ[j], ANG[j], o);
+          s += o.x;
+        }
+        return [...q4(o), s];
+      };
+    },
+    three: ({ Quaternion, Vector3 }) => {
+      const [v, o] = [new Vector3(), new Quaternion()];
+      return (n, i0 = 0) => {
+        let s = 0;
+        for (let i = i0; i < i0 + n; i++) {
+          const j = i & 1023;
+          o.setFromAxisAngle(v.set(AX[j], AY[j], AZ[j]), ANG[j]);
+          s += o.x;
+        }
+        return [...q4(o), s];
+      };
+    },
+  },
+  // The new-object form on both sides.
+  "from-axis-angle-new": {
     what: ["Quat.fromAxisAngle(x, y, z, angle)", "new Quaternion().setFromAxisAngle(v.set(x, y, z), angle)"], target: 1.25, quat: true, floor: [0, 4],
     nodrift: ({ Quat }) => (n, i0 = 0) => {
       let s = 0;
@@ -731,6 +760,7 @@ if (isMain) {
   if (argv[0] === "--child") {
     // One measurement, one JSON line. Only the library under test is loaded.
     const [, name, impl, pool] = argv;
+    if (!cases[name] || !IMPLS.includes(impl)) throw new Error(`--child: unknown case or implementation: ${name} ${impl}`);
     setPool(Number(pool));
     console.log(JSON.stringify(time(cases[name], makeRun(cases[name], impl, await load(impl)))));
   } else if (argv[0] === "--check") {
