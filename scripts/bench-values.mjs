@@ -40,7 +40,7 @@
 import { RUNTIMES, cli, interleave, median, mismatch, renderTable } from "./bench-harness.mjs";
 
 const WARMUP = 200_000; // iterations before timing: enough for the loop to reach optimized code
-const ITERS = 1_000_000; // timed iterations (10 passes over a pool)
+const ITERS = 1_000_000; // timed iterations (about 8 passes over a pool)
 const DEFAULT_POOL = 1 << 17; // distinct objects per operand: 131,072, about 10^5
 const TABLE = 1024; // numbers per table (indexed `i & 1023`)
 const IMPLS = ["nodrift", "three", "floor"];
@@ -134,7 +134,7 @@ function floor(objects, numbers, n = POOL) {
 
 // ---------------------------------------------------------------- the cases
 
-// Each case: `what` (the two sides), `target` (largest accepted ratio; null: none), `quat`
+// Each case: `what` (nodrift's call, three.js's, and a note or none), `target` (largest accepted ratio; null: none), `quat`
 // (the outputs before the last number are quaternions: q and -q agree), `floor` ([objects,
 // numbers] read per iteration), optional `iters`/`warmup`/`per` (ns/op is divided by `per`), and
 // per library a factory: given the library's module, it makes its pools and returns
@@ -247,7 +247,7 @@ export const cases = {
     },
   },
   "rotate-new": {
-    what: ["q.rotateVec3(x, y, z) (a new Float32Array)", "new Vector3(x, y, z).applyQuaternion(q)"], target: 2, quat: false, floor: [1, 3],
+    what: ["q.rotateVec3(x, y, z)", "new Vector3(x, y, z).applyQuaternion(q)", "nodrift returns a new Float32Array(3)"], target: 2, quat: false, floor: [1, 3],
     nodrift: (nd) => {
       const Q = ndQuats(nd, QA);
       return (n, i0 = 0) => {
@@ -351,7 +351,7 @@ export const cases = {
     },
   },
   "nlerp-out": {
-    what: ["a.nlerp(b, t, out)", "the same by hand (three.js has no nlerp), then out.normalize()"], target: 1.25, quat: true, floor: [2, 1],
+    what: ["a.nlerp(b, t, out)", "out.set(lerp of a and ±b).normalize()", "three.js has no nlerp: written out by hand"], target: 1.25, quat: true, floor: [2, 1],
     nodrift: (nd) => {
       const [A, B, o] = [ndQuats(nd, QA), ndQuats(nd, QB), new nd.Quat()];
       return (n, i0 = 0) => {
@@ -554,7 +554,7 @@ export const cases = {
     },
   },
   "trs-inverse-out": {
-    what: ["trs.inverse(out) (uniform scale)", "m.copy(a).invert()"], target: 1.5, quat: false, floor: [1, 0],
+    what: ["trs.inverse(out)", "m.copy(a).invert()", "uniform scales"], target: 1.5, quat: false, floor: [1, 0],
     nodrift: (nd) => {
       const [P, o] = [ndTrs(nd, SIDE_A), new nd.Trs()];
       return (n, i0 = 0) => {
@@ -580,7 +580,7 @@ export const cases = {
   },
   // 16,384 transforms at most here: a three.js Object3D takes about 1.4 kB and 7 µs to make.
   "trs-set-rotation": {
-    what: ["trs.setRotation(q)", "object.quaternion.copy(q); object.updateMatrix()"], target: 1.5, quat: false, floor: [2, 0], pool: 1 << 14,
+    what: ["trs.setRotation(q)", "object.quaternion.copy(q); object.updateMatrix()", "pools of 16,384 at most"], target: 1.5, quat: false, floor: [2, 0], pool: 1 << 14,
     nodrift: (nd) => {
       const N = Math.min(POOL, 1 << 14);
       const [P, Q] = [ndTrs(nd, SIDE_A, N), ndQuats(nd, QB, N)];
@@ -623,7 +623,7 @@ export const cases = {
   // (nodrift copies them into and out of wasm memory) against three.js's flat helper in a loop.
   // ns per element. No target here (`npm run bench` has the batch targets).
   "batch-mulQuats": {
-    what: ["mulQuats(out, a, b), 256 per call (ns per element)", "Quaternion.multiplyQuaternionsFlat per element"],
+    what: ["mulQuats(out, a, b)", "Quaternion.multiplyQuaternionsFlat(out, i, a, i, b, i)", "256 quaternions per call, plain Float32Arrays; ns per element"],
     target: null, quat: true, floor: [2, 0], per: 256, iters: 20_000, warmup: 4_000,
     nodrift: ({ mulQuats }) => {
       const [views, o] = [batchViews(), new Float32Array(4 * 256)];
@@ -776,6 +776,7 @@ async function parent(argv) {
   const h = await import("./bench-harness.mjs");
   const { existsSync } = await import("node:fs");
   const { fileURLToPath } = await import("node:url");
+  const { relative, sep } = await import("node:path");
   const { fail, root } = await import("./lib.mjs");
   const args = cli(argv, USAGE);
   const RUNS = args.count("--runs", 11);
@@ -830,7 +831,7 @@ async function parent(argv) {
       about.push(`Chromium = ${userAgent}${isolated ? "" : " (not cross-origin isolated: coarse timer)"}`);
       for (const name of names) {
         progress(`Chromium: ${name} (${RUNS} rounds of ${IMPLS.join(", ")}, one page)`);
-        const r = await call("/scripts/bench-values.mjs", "pageCase", { name, rounds: RUNS, pool });
+        const r = await call(`/${relative(root, script).split(sep).join("/")}`, "pageCase", { name, rounds: RUNS, pool });
         if (r.errors) fail(`outputs differ in Chromium:\n  ${r.errors.join("\n  ")}`);
         checksumsAgree("Chromium", name, r.checksums);
         medians.chromium[name] = Object.fromEntries(IMPLS.map((impl) => [impl, median(r.ns[impl])]));
@@ -861,7 +862,10 @@ async function parent(argv) {
     `(inputs from pools of ${pool} objects); Node: each (case, implementation) a fresh process per round; Chromium: one page, ` +
     `the implementations interleaved round by round; floor: an empty loop over the same inputs; ratio = nodrift / three.js ` +
     `(below 1: nodrift is faster), "miss": above the target (reported, not a failure). ${cpu}. ${about.join("; ")}.`;
-  const legend = names.map((name) => `${name}: nodrift \`${cases[name].what[0]}\` vs three.js \`${cases[name].what[1]}\``);
+  const legend = names.map((name) => {
+    const [ours, theirs, note] = cases[name].what;
+    return `${name}: nodrift \`${ours}\` vs three.js \`${theirs}\`${note ? ` (${note})` : ""}`;
+  });
   if (markdown) {
     console.log(`\`${["node scripts/bench-values.mjs", ...argv].join(" ")}\`: ${summary}\n`);
     console.log(renderTable(head, rows, { markdown: true }));
@@ -871,5 +875,13 @@ async function parent(argv) {
     console.log(renderTable(head, rows));
     console.log(`\n${legend.map((l) => l.replaceAll("`", "")).join("\n")}`);
   }
-  console.log(`\ntargets missed: ${misses.length} of ${names.filter((n) => cases[n].target !== null).length * shown.length}${misses.length ? ` (${misses.join(", ")})` : ""}`);
+  // Per runtime: how many targets are missed, naming the shorter of the two lists.
+  const targeted = names.filter((n) => cases[n].target !== null);
+  console.log("");
+  for (const rt of shown) {
+    const missed = targeted.filter((n) => misses.includes(`${label(rt)} ${n}`));
+    const met = targeted.filter((n) => !missed.includes(n));
+    const list = missed.length <= met.length ? `missed: ${missed.join(", ") || "none"}` : `met: ${met.join(", ") || "none"}`;
+    console.log(`${markdown ? "- " : ""}${label(rt)}: ${missed.length} of ${targeted.length} targets missed (${list})`);
+  }
 }
