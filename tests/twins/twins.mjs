@@ -170,8 +170,9 @@ export function twins(k, raw, orders) {
     m.related(x, 4);
   };
   const q4 = (m, x) => m.quat(x, 0);
-  const kq8 = (f) => (x) => f(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
-  const kq4 = (f) => (x) => f(x[0], x[1], x[2], x[3]);
+  // Kernels read their operands from `k.A`, which the runner fills from the sample first.
+  const kq8 = (f) => () => f();
+  const kq4 = (f) => () => f();
   const pair = (op) => (x) => raw.quat_pair(op, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
   const rq4 = (f) => (x) => f(x[0], x[1], x[2], x[3]);
   const trsPair = (m, x) => {
@@ -194,7 +195,7 @@ export function twins(k, raw, orders) {
         q8(m, x);
         x[8] = m.pick(L3);
       },
-      js: (x) => k.quatEquals(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
+      js: () => k.quatEquals(),
       wasm: pair(4),
     }),
     quatConjugate: T(4, { complete: true, make: q4, js: kq4(k.quatConjugate), wasm: rq4(raw.quat_conjugate) }),
@@ -211,7 +212,7 @@ export function twins(k, raw, orders) {
         x[5] = m.vec();
         x[6] = m.vec();
       },
-      js: (x) => k.quatRotateVec3(x[0], x[1], x[2], x[3], x[4], x[5], x[6]),
+      js: () => k.quatRotateVec3(),
       wasm: (x) => raw.quat_rotate_vec3(x[0], x[1], x[2], x[3], x[4], x[5], x[6]),
     }),
     quatFromAxisAngle: T(4, {
@@ -234,7 +235,7 @@ export function twins(k, raw, orders) {
         // Now and then one past the last order, which the kernel declines and the twin rejects.
         x[3] = m.pick(orderList);
       },
-      js: (x) => k.quatFromEuler(x[0], x[1], x[2], x[3]),
+      js: (x) => k.quatFromEuler(x[3]),
       wasm: (x) => raw.quat_from_euler(x[0], x[1], x[2], x[3]),
     }),
     quatToEuler: T(3, {
@@ -251,7 +252,10 @@ export function twins(k, raw, orders) {
         const o = x[4] % 12;
         const singular = o < 6 ? m.pick(L5) : m.pick(L6);
         const mid = u === 1 ? singular : singular + (m.pick(L7) * 2 ** -(m.pick(L8)));
-        if (!k.quatFromEuler((m.vec() % 3), mid, (m.vec() % 3), x[4])) {
+        k.A[0] = m.vec() % 3;
+        k.A[1] = mid;
+        k.A[2] = m.vec() % 3;
+        if (!k.quatFromEuler(x[4])) {
           m.quat(x, 0);
           return;
         }
@@ -260,7 +264,7 @@ export function twins(k, raw, orders) {
         x[2] = k.K[2];
         x[3] = k.K[3];
       },
-      js: (x) => k.quatToEuler(x[0], x[1], x[2], x[3], x[4]),
+      js: (x) => k.quatToEuler(x[4]),
       wasm: (x) => raw.quat_to_euler(x[0], x[1], x[2], x[3], x[4]),
     }),
     quatSlerp: T(4, {
@@ -269,7 +273,7 @@ export function twins(k, raw, orders) {
         q8(m, x);
         x[8] = m.param();
       },
-      js: (x) => k.quatSlerp(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
+      js: () => k.quatSlerp(),
       wasm: (x) => raw.quat_interp(0, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
     }),
     quatNlerp: T(4, {
@@ -278,19 +282,19 @@ export function twins(k, raw, orders) {
         q8(m, x);
         x[8] = m.param();
       },
-      js: (x) => k.quatNlerp(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
+      js: () => k.quatNlerp(),
       wasm: (x) => raw.quat_interp(2, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
     }),
     trsToMat4: T(16, {
       complete: true,
       make: (m, x) => m.trs(x, 0),
-      js: (x) => k.trsToMat4(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]),
+      js: () => k.trsToMat4(),
       wasm: (x) => raw.trs_single(0, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]),
     }),
     trsInverse: T(10, {
       complete: false,
       make: (m, x) => m.trs(x, 0),
-      js: (x) => k.trsInverse(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]),
+      js: () => k.trsInverse(),
       wasm: (x) => raw.trs_single(2, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9]),
     }),
     trsTransform: T(3, {
@@ -302,19 +306,19 @@ export function twins(k, raw, orders) {
         x[12] = m.vec();
         x[13] = m.pick(L9);
       },
-      js: (x) => k.trsTransform(x[13], x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12]),
+      js: (x) => k.trsTransform(x[13]),
       wasm: (x) => raw.trs_transform(x[13], x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12]),
     }),
     trsMul: T(10, {
       complete: false,
       make: trsPair,
-      js: (x) => k.trsMul(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12], x[13], x[14], x[15], x[16], x[17], x[18], x[19]),
+      js: () => k.trsMul(),
       wasm: (x) => raw.trs_pair(0, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12], x[13], x[14], x[15], x[16], x[17], x[18], x[19], 0),
     }),
     trsLerp: T(10, {
       complete: false,
       make: trsPair,
-      js: (x) => k.trsLerp(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12], x[13], x[14], x[15], x[16], x[17], x[18], x[19], x[20]),
+      js: () => k.trsLerp(),
       wasm: (x) => raw.trs_pair(2, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12], x[13], x[14], x[15], x[16], x[17], x[18], x[19], x[20]),
     }),
   };
@@ -346,6 +350,7 @@ export function runTwins({ kernels, raw, out, orders, samples, seed = 1, only = 
     for (let s = 0; s < samples; s++) {
       t.make(m, x);
       y.set(x);
+      kernels.A.set(x.subarray(0, kernels.A.length));
       const ok = t.js(x);
       const status = t.wasm(y);
       if (ok) {

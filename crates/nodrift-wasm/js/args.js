@@ -98,11 +98,15 @@ export function numbersInto(func, name, v, n, dst, at) {
   const len = v.length;
   if (typeof len !== "number") throw typeError(func, name, `an array of ${n} numbers`, v);
   if (len !== n) throw wrongLength(func, name, len, n);
+  // Every element is read before anything is written: a getter may call back into nodrift,
+  // which may use `dst` itself.
+  const got = new Array(n);
   for (let i = 0; i < n; i++) {
     const x = v[i];
     if (typeof x !== "number") throw typeError(func, `${name}[${i}]`, "a number", x);
-    dst[at + i] = x;
+    got[i] = x;
   }
+  for (let i = 0; i < n; i++) dst[at + i] = got[i];
 }
 
 /** The `n` numbers of an array-like as a new plain array (see `numbersInto`). */

@@ -9,8 +9,8 @@
 // fdlibm kernels below (`sinCos`, `atan2`), never `Math.sin`-style builtins, which engines
 // implement differently.
 //
-// Every kernel takes plain numbers, rounds them to f32 as the wasm boundary does, writes its
-// results into `K` and returns `true`; it returns `false`, writing nothing the caller may
+// Every kernel reads its operands from `A` (plain numbers), rounds them to f32 as the wasm
+// boundary does, writes its results into `K` and returns `true`; it returns `false`, writing nothing the caller may
 // read, where the core would fail or take a path that is not ported (huge angles, slerp
 // inputs the series cannot take, a TRS product that must be decomposed). The caller then
 // calls the wasm twin, which gives the result or the error. So a kernel and its twin never
@@ -29,6 +29,12 @@ const PI = Math.PI;
 const FRAC_PI_2 = PI / 2;
 const FRAC_PI_4 = PI / 4;
 
+/**
+ * The operands of the next kernel call: callers write them here (a kernel takes no number
+ * arguments: doubles passed to a call that V8 does not inline are boxed, one allocation each,
+ * while stores into a Float64Array are not). Each kernel lists what it reads at its top.
+ */
+export const A = new Float64Array(24);
 /** The results of the last kernel (read them at once: the next kernel overwrites them). */
 export const K = new Float64Array(16);
 
@@ -59,10 +65,12 @@ function roundTiesEven(x) {
   return r - x === 0.5 && r % 2 !== 0 ? r - 1 : r;
 }
 
-let sinOut = 0;
-let cosOut = 1;
+// Scratch numbers are held in typed arrays, never in module-level `let`s: a double stored
+// in a module variable is boxed (a heap allocation per store), in a Float64Array it is not.
+/** `sinCos`'s results: sine, cosine. */
+const SC = new Float64Array(2);
 
-/** `fmath::sin_cos` into `sinOut`, `cosOut`; false where the core calls the standard library. */
+/** `fmath::sin_cos` into `SC`; false where the core calls the standard library. */
 function sinCos(x) {
   if (!(abs(x) <= REDUCE_MAX)) return false;
   const k = roundTiesEven(x * TWO_OVER_PI);
@@ -72,17 +80,17 @@ function sinCos(x) {
   const c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
   const q = ((k % 4) + 4) % 4;
   if (q === 0) {
-    sinOut = s;
-    cosOut = c;
+    SC[0] = s;
+    SC[1] = c;
   } else if (q === 1) {
-    sinOut = c;
-    cosOut = -s;
+    SC[0] = c;
+    SC[1] = -s;
   } else if (q === 2) {
-    sinOut = -s;
-    cosOut = -c;
+    SC[0] = -s;
+    SC[1] = -c;
   } else {
-    sinOut = -c;
-    cosOut = s;
+    SC[0] = -c;
+    SC[1] = s;
   }
   return true;
 }
@@ -149,7 +157,15 @@ function finite4(x, y, z, w) {
 }
 
 // twin: quat_pair(MUL) -> nodrift::quat::mul
-export function quatMul(ax, ay, az, aw, bx, by, bz, bw) {
+export function quatMul() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const aw = A[3];
+  const bx = A[4];
+  const by = A[5];
+  const bz = A[6];
+  const bw = A[7];
   const x0 = fr(ax);
   const y0 = fr(ay);
   const z0 = fr(az);
@@ -184,7 +200,15 @@ function hamiltonF32(ax, ay, az, aw, bx, by, bz, bw, at) {
 }
 
 // twin: quat_pair(HAMILTON) -> nodrift::quat::hamilton (glam's `*`)
-export function quatHamilton(ax, ay, az, aw, bx, by, bz, bw) {
+export function quatHamilton() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const aw = A[3];
+  const bx = A[4];
+  const by = A[5];
+  const bz = A[6];
+  const bw = A[7];
   const x0 = fr(ax);
   const y0 = fr(ay);
   const z0 = fr(az);
@@ -199,7 +223,15 @@ export function quatHamilton(ax, ay, az, aw, bx, by, bz, bw) {
 }
 
 // twin: quat_pair(DOT) -> nodrift::quat::dot (K[0], f64)
-export function quatDot(ax, ay, az, aw, bx, by, bz, bw) {
+export function quatDot() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const aw = A[3];
+  const bx = A[4];
+  const by = A[5];
+  const bz = A[6];
+  const bw = A[7];
   const x0 = fr(ax);
   const y0 = fr(ay);
   const z0 = fr(az);
@@ -214,7 +246,16 @@ export function quatDot(ax, ay, az, aw, bx, by, bz, bw) {
 }
 
 // twin: quat_pair(EQUALS) -> glam's `Quat::abs_diff_eq` (K[0]: 1 or 0)
-export function quatEquals(ax, ay, az, aw, bx, by, bz, bw, epsilon) {
+export function quatEquals() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const aw = A[3];
+  const bx = A[4];
+  const by = A[5];
+  const bz = A[6];
+  const bw = A[7];
+  const epsilon = A[8];
   const e = fr(epsilon);
   K[0] =
     abs(fr(fr(ax) - fr(bx))) <= e && abs(fr(fr(ay) - fr(by))) <= e && abs(fr(fr(az) - fr(bz))) <= e &&
@@ -222,19 +263,17 @@ export function quatEquals(ax, ay, az, aw, bx, by, bz, bw, epsilon) {
   return true;
 }
 
-/** `quat::unit_f64` into `ux..uw`; false for a non-finite or zero quaternion. */
-let ux = 0;
-let uy = 0;
-let uz = 0;
-let uw = 1;
+/** `unitF64`'s result. */
+const U = new Float64Array(4);
+/** `quat::unit_f64` into `U`; false for a non-finite or zero quaternion. */
 function unitF64(x, y, z, w) {
   if (!finite4(x, y, z, w)) return false;
   const len = sqrt(x * x + y * y + z * z + w * w);
   if (len === 0) return false;
-  ux = x / len;
-  uy = y / len;
-  uz = z / len;
-  uw = w / len;
+  U[0] = x / len;
+  U[1] = y / len;
+  U[2] = z / len;
+  U[3] = w / len;
   return true;
 }
 
@@ -252,19 +291,31 @@ function angleBetweenF64(ax, ay, az, aw, bx, by, bz, bw) {
 }
 
 // twin: quat_pair(ANGLE) -> nodrift::quat::angle_between (K[0], f32)
-export function quatAngleTo(ax, ay, az, aw, bx, by, bz, bw) {
+export function quatAngleTo() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const aw = A[3];
+  const bx = A[4];
+  const by = A[5];
+  const bz = A[6];
+  const bw = A[7];
   if (!unitF64(fr(ax), fr(ay), fr(az), fr(aw))) return false;
-  const x0 = ux;
-  const y0 = uy;
-  const z0 = uz;
-  const w0 = uw;
+  const x0 = U[0];
+  const y0 = U[1];
+  const z0 = U[2];
+  const w0 = U[3];
   if (!unitF64(fr(bx), fr(by), fr(bz), fr(bw))) return false;
-  K[0] = fr(angleBetweenF64(x0, y0, z0, w0, ux, uy, uz, uw));
+  K[0] = fr(angleBetweenF64(x0, y0, z0, w0, U[0], U[1], U[2], U[3]));
   return true;
 }
 
 // twin: quat_conjugate -> nodrift::quat::conjugate (glam's f32 conjugate)
-export function quatConjugate(x, y, z, w) {
+export function quatConjugate() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   const a = fr(x);
   const b = fr(y);
   const c = fr(z);
@@ -278,7 +329,11 @@ export function quatConjugate(x, y, z, w) {
 }
 
 // twin: quat_inverse -> nodrift::quat::inverse
-export function quatInverse(x, y, z, w) {
+export function quatInverse() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   const a = fr(x);
   const b = fr(y);
   const c = fr(z);
@@ -300,17 +355,25 @@ export function quatInverse(x, y, z, w) {
 }
 
 // twin: quat_normalize -> nodrift::quat::normalize
-export function quatNormalize(x, y, z, w) {
+export function quatNormalize() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
-  K[0] = fr(ux);
-  K[1] = fr(uy);
-  K[2] = fr(uz);
-  K[3] = fr(uw);
+  K[0] = fr(U[0]);
+  K[1] = fr(U[1]);
+  K[2] = fr(U[2]);
+  K[3] = fr(U[3]);
   return true;
 }
 
 // twin: quat_length -> nodrift::quat::length (K[0], f64)
-export function quatLength(x, y, z, w) {
+export function quatLength() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   const a = fr(x);
   const b = fr(y);
   const c = fr(z);
@@ -335,13 +398,20 @@ function rotateF64(qx, qy, qz, qw, vx, vy, vz, at) {
 }
 
 // twin: quat_rotate_vec3 -> nodrift::quat::rotate_vec3
-export function quatRotateVec3(x, y, z, w, vx, vy, vz) {
+export function quatRotateVec3() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
+  const vx = A[4];
+  const vy = A[5];
+  const vz = A[6];
   const a = fr(vx);
   const b = fr(vy);
   const c = fr(vz);
   if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return false;
   if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
-  rotateF64(ux, uy, uz, uw, a, b, c, 0);
+  rotateF64(U[0], U[1], U[2], U[3], a, b, c, 0);
   const rx = fr(K[0]);
   const ry = fr(K[1]);
   const rz = fr(K[2]);
@@ -388,21 +458,33 @@ function mat3F64(x, y, z, w, four) {
 }
 
 // twin: quat_to_mat3 -> nodrift::quat::to_mat3
-export function quatToMat3(x, y, z, w) {
+export function quatToMat3() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
-  mat3F64(ux, uy, uz, uw, false);
+  mat3F64(U[0], U[1], U[2], U[3], false);
   return true;
 }
 
 // twin: quat_to_mat4 -> Mat4::from_mat3(nodrift::quat::to_mat3)
-export function quatToMat4(x, y, z, w) {
+export function quatToMat4() {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
-  mat3F64(ux, uy, uz, uw, true);
+  mat3F64(U[0], U[1], U[2], U[3], true);
   return true;
 }
 
 // twin: quat_from_axis_angle -> nodrift::quat::from_axis_angle
-export function quatFromAxisAngle(ax, ay, az, angle) {
+export function quatFromAxisAngle() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const angle = A[3];
   const a = fr(ax);
   const b = fr(ay);
   const c = fr(az);
@@ -411,23 +493,22 @@ export function quatFromAxisAngle(ax, ay, az, angle) {
   const len = sqrt(a * a + b * b + c * c);
   if (len === 0) return false;
   if (!sinCos(t * 0.5)) return false;
-  K[0] = fr((a / len) * sinOut);
-  K[1] = fr((b / len) * sinOut);
-  K[2] = fr((c / len) * sinOut);
-  K[3] = fr(cosOut);
+  K[0] = fr((a / len) * SC[0]);
+  K[1] = fr((b / len) * SC[0]);
+  K[2] = fr((c / len) * SC[0]);
+  K[3] = fr(SC[1]);
   return true;
 }
 
-/** The DQuat product `(ax..aw) * (bx..bw)` (glam's f64 formula) into `px..pw`. */
-let px = 0;
-let py = 0;
-let pz = 0;
-let pw = 1;
+/** `mulF64`'s result. */
+const P = new Float64Array(4);
+/** The DQuat product `(x0..w0) * (x1..w1)` (glam's f64 formula) into `P`. */
 function mulF64(x0, y0, z0, w0, x1, y1, z1, w1) {
-  px = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
-  py = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
-  pz = w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1;
-  pw = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1;
+  // The arguments are numbers already read (some of them from P itself).
+  P[0] = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
+  P[1] = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
+  P[2] = w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1;
+  P[3] = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1;
 }
 
 // Elementary rotations of `fromEuler`: sin and cos of each half angle, by axis.
@@ -440,13 +521,16 @@ function elementary(i, axis, angle) {
   E[at] = 0;
   E[at + 1] = 0;
   E[at + 2] = 0;
-  E[at + axis] = sinOut;
-  E[at + 3] = cosOut;
+  E[at + axis] = SC[0];
+  E[at + 3] = SC[1];
   return true;
 }
 
 // twin: quat_from_euler -> nodrift::euler::try_from_euler
-export function quatFromEuler(a, b, c, order) {
+export function quatFromEuler(order) {
+  const a = A[0];
+  const b = A[1];
+  const c = A[2];
   const p = EULER_PERMUTATIONS[order];
   if (p === undefined) return false;
   const x = fr(a);
@@ -456,15 +540,15 @@ export function quatFromEuler(a, b, c, order) {
   if (!elementary(0, p.axes[0], x) || !elementary(1, p.axes[1], y) || !elementary(2, p.axes[2], z)) return false;
   if (p.extrinsic) {
     mulF64(E[8], E[9], E[10], E[11], E[4], E[5], E[6], E[7]);
-    mulF64(px, py, pz, pw, E[0], E[1], E[2], E[3]);
+    mulF64(P[0], P[1], P[2], P[3], E[0], E[1], E[2], E[3]);
   } else {
     mulF64(E[0], E[1], E[2], E[3], E[4], E[5], E[6], E[7]);
-    mulF64(px, py, pz, pw, E[8], E[9], E[10], E[11]);
+    mulF64(P[0], P[1], P[2], P[3], E[8], E[9], E[10], E[11]);
   }
-  K[0] = fr(px);
-  K[1] = fr(py);
-  K[2] = fr(pz);
-  K[3] = fr(pw);
+  K[0] = fr(P[0]);
+  K[1] = fr(P[1]);
+  K[2] = fr(P[2]);
+  K[3] = fr(P[3]);
   return true;
 }
 
@@ -476,15 +560,19 @@ function wrap(x) {
 }
 
 // twin: quat_to_euler -> nodrift::euler::to_euler
-export function quatToEuler(x, y, z, w, order) {
+export function quatToEuler(order) {
+  const x = A[0];
+  const y = A[1];
+  const z = A[2];
+  const w = A[3];
   const p = EULER_PERMUTATIONS[order];
   if (p === undefined) return false;
   if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
   // quat::canonical_f64: the hemisphere w >= 0; at w = 0 the first non-zero component > 0.
-  let qx = ux;
-  let qy = uy;
-  let qz = uz;
-  let qw = uw;
+  let qx = U[0];
+  let qy = U[1];
+  let qz = U[2];
+  let qw = U[3];
   const leading = qx !== 0 ? qx : qy !== 0 ? qy : qz !== 0 ? qz : 0;
   if (qw < 0 || (qw === 0 && leading < 0)) {
     qx = -qx;
@@ -600,7 +688,16 @@ function dot4f(ax, ay, az, aw, bx, by, bz, bw) {
 }
 
 // twin: quat_interp(SLERP) -> nodrift::interp::slerp
-export function quatSlerp(ax0, ay0, az0, aw0, bx0, by0, bz0, bw0, t0) {
+export function quatSlerp() {
+  const ax0 = A[0];
+  const ay0 = A[1];
+  const az0 = A[2];
+  const aw0 = A[3];
+  const bx0 = A[4];
+  const by0 = A[5];
+  const bz0 = A[6];
+  const bw0 = A[7];
+  const t0 = A[8];
   const ax = fr(ax0);
   const ay = fr(ay0);
   const az = fr(az0);
@@ -656,19 +753,28 @@ export function quatSlerp(ax0, ay0, az0, aw0, bx0, by0, bz0, bw0, t0) {
 }
 
 // twin: quat_interp(NLERP) -> nodrift::interp::nlerp
-export function quatNlerp(ax, ay, az, aw, bx, by, bz, bw, t0) {
+export function quatNlerp() {
+  const ax = A[0];
+  const ay = A[1];
+  const az = A[2];
+  const aw = A[3];
+  const bx = A[4];
+  const by = A[5];
+  const bz = A[6];
+  const bw = A[7];
+  const t0 = A[8];
   const t = fr(t0);
   if (!isFinite(t)) return false;
   if (!unitF64(fr(ax), fr(ay), fr(az), fr(aw))) return false;
-  const x0 = ux;
-  const y0 = uy;
-  const z0 = uz;
-  const w0 = uw;
+  const x0 = U[0];
+  const y0 = U[1];
+  const z0 = U[2];
+  const w0 = U[3];
   if (!unitF64(fr(bx), fr(by), fr(bz), fr(bw))) return false;
-  let x1 = ux;
-  let y1 = uy;
-  let z1 = uz;
-  let w1 = uw;
+  let x1 = U[0];
+  let y1 = U[1];
+  let z1 = U[2];
+  let w1 = U[3];
   if (x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1 < 0) {
     x1 = -x1;
     y1 = -y1;
@@ -693,7 +799,17 @@ export function quatNlerp(ax, ay, az, aw, bx, by, bz, bw, t0) {
 // Transforms (crates/nodrift/src/trs.rs): ten numbers `tx ty tz rx ry rz rw sx sy sz`.
 
 // twin: trs_single(TO_MAT4) -> nodrift::trs::Trs::to_mat4 (glam's f32 from_scale_rotation_translation)
-export function trsToMat4(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
+export function trsToMat4() {
+  const tx = A[0];
+  const ty = A[1];
+  const tz = A[2];
+  const rx = A[3];
+  const ry = A[4];
+  const rz = A[5];
+  const rw = A[6];
+  const sx = A[7];
+  const sy = A[8];
+  const sz = A[9];
   const x = fr(rx);
   const y = fr(ry);
   const z = fr(rz);
@@ -758,7 +874,20 @@ function transformF32(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz, vx, vy, vz, point)
 }
 
 // twin: trs_transform -> nodrift::trs::Trs::transform_point (point 1) / transform_vector (0)
-export function trsTransform(point, tx, ty, tz, rx, ry, rz, rw, sx, sy, sz, vx, vy, vz) {
+export function trsTransform(point) {
+  const tx = A[0];
+  const ty = A[1];
+  const tz = A[2];
+  const rx = A[3];
+  const ry = A[4];
+  const rz = A[5];
+  const rw = A[6];
+  const sx = A[7];
+  const sy = A[8];
+  const sz = A[9];
+  const vx = A[10];
+  const vy = A[11];
+  const vz = A[12];
   const a = fr(tx);
   const b = fr(ty);
   const c = fr(tz);
@@ -790,7 +919,17 @@ function fits10() {
 }
 
 // twin: trs_single(INVERSE) -> nodrift::trs::Trs::inverse (closed forms; decomposition in wasm)
-export function trsInverse(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
+export function trsInverse() {
+  const tx = A[0];
+  const ty = A[1];
+  const tz = A[2];
+  const rx = A[3];
+  const ry = A[4];
+  const rz = A[5];
+  const rw = A[6];
+  const sx = A[7];
+  const sy = A[8];
+  const sz = A[9];
   const a = fr(tx);
   const b = fr(ty);
   const c = fr(tz);
@@ -843,9 +982,27 @@ export function trsInverse(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
 }
 
 // twin: trs_pair(MUL) -> nodrift::trs::Trs::try_mul (closed forms; decomposition in wasm)
-export function trsMul(
-  atx, aty, atz, arx, ary, arz, arw, asx, asy, asz, btx, bty, btz, brx, bry, brz, brw, bsx, bsy, bsz,
-) {
+export function trsMul() {
+  const atx = A[0];
+  const aty = A[1];
+  const atz = A[2];
+  const arx = A[3];
+  const ary = A[4];
+  const arz = A[5];
+  const arw = A[6];
+  const asx = A[7];
+  const asy = A[8];
+  const asz = A[9];
+  const btx = A[10];
+  const bty = A[11];
+  const btz = A[12];
+  const brx = A[13];
+  const bry = A[14];
+  const brz = A[15];
+  const brw = A[16];
+  const bsx = A[17];
+  const bsy = A[18];
+  const bsz = A[19];
   const a0 = fr(atx);
   const a1 = fr(aty);
   const a2 = fr(atz);
@@ -878,9 +1035,28 @@ export function trsMul(
 }
 
 // twin: trs_pair(LERP) -> nodrift::trs::Trs::lerp
-export function trsLerp(
-  atx, aty, atz, arx, ary, arz, arw, asx, asy, asz, btx, bty, btz, brx, bry, brz, brw, bsx, bsy, bsz, t0,
-) {
+export function trsLerp() {
+  const atx = A[0];
+  const aty = A[1];
+  const atz = A[2];
+  const arx = A[3];
+  const ary = A[4];
+  const arz = A[5];
+  const arw = A[6];
+  const asx = A[7];
+  const asy = A[8];
+  const asz = A[9];
+  const btx = A[10];
+  const bty = A[11];
+  const btz = A[12];
+  const brx = A[13];
+  const bry = A[14];
+  const brz = A[15];
+  const brw = A[16];
+  const bsx = A[17];
+  const bsy = A[18];
+  const bsz = A[19];
+  const t0 = A[20];
   const a0 = fr(atx);
   const a1 = fr(aty);
   const a2 = fr(atz);
@@ -904,7 +1080,17 @@ export function trsLerp(
   const t = fr(t0);
   if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
   if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
-  if (!quatSlerp(ax, ay, az, aw, bx, by, bz, bw, t)) return false;
+  // The slerp of the rotations, its operands staged in A (the transforms' are read already).
+  A[0] = ax;
+  A[1] = ay;
+  A[2] = az;
+  A[3] = aw;
+  A[4] = bx;
+  A[5] = by;
+  A[6] = bz;
+  A[7] = bw;
+  A[8] = t;
+  if (!quatSlerp()) return false;
   const qx = K[0];
   const qy = K[1];
   const qz = K[2];

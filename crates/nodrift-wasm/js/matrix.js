@@ -1,7 +1,7 @@
 // The seed's "set rotation" strategies on a column-major 4x4 matrix, changed in place.
 import * as raw from "./nodrift_bg.js";
 import { num, numbers, result, writeInto } from "./args.js";
-import { putMatrix, qw, qx, qy, qz, readQ, readV, vx, vy, vz } from "./quat.js";
+import { putMatrix, Q, readQ, readV, V } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
 /** Runs `f` on the matrix `m` (read first, 16 numbers) and writes the result back into `m`. */
@@ -15,7 +15,7 @@ function inPlace(F, m, f) {
 /** Reads the rotation argument and returns its four numbers. */
 function rotation(F, q) {
   readQ(F, "rotation", q);
-  return [qx, qy, qz, qw];
+  return [Q[0], Q[1], Q[2], Q[3]];
 }
 
 /**
@@ -33,7 +33,7 @@ export function setRotationAndScale(m, q, a, b, c) {
   const F = "setRotationAndScale";
   const [x, y, z, w] = rotation(F, q);
   readV(F, "scale", a, b, c);
-  const s = [vx, vy, vz];
+  const s = [V[0], V[1], V[2]];
   return inPlace(F, m, () => raw.matrix_set_rotation_and_scale(x, y, z, w, s[0], s[1], s[2]));
 }
 

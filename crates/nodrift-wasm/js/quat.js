@@ -2,21 +2,20 @@
 // JS (kernels.js: the core's formulas, the core's bits); the rest, and every error, come from
 // the core through one wasm call.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, finite32, num, numbers, object, result, typeError, typedArrayTag, writeInto } from "./args.js";
+import { F32, finite, finite32, num, numbers, numbersInto, object, result, typeError, typedArrayTag, writeInto } from "./args.js";
 import {
-  K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
+  A, K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
   quatLength, quatMul, quatNlerp, quatNormalize, quatRotateVec3, quatSlerp, quatToEuler, quatToMat3, quatToMat4,
 } from "./kernels.js";
 import { I, O, fail, order } from "./wasm.js";
 
 const fround = Math.fround;
 
-// The components of the last quaternion read by `readQ` (module-level so that reading one
-// allocates nothing; callers copy them to locals before reading the next).
-export let qx = 0;
-export let qy = 0;
-export let qz = 0;
-export let qw = 1;
+// The components of the last quaternion read by `readQ` and vector read by `readV`: in
+// typed arrays, so that reading allocates nothing (a double in a module-level `let` is boxed
+// on every store). Callers copy them to locals before reading the next.
+export const Q = new Float64Array(4);
+export const V = new Float64Array(3);
 
 // What `raw.quat_pair` computes (see crates/nodrift-wasm/src/quat.rs).
 const MUL = 0;
@@ -40,10 +39,10 @@ export function readQ(func, name, q) {
   if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") {
     throw typeError(func, name, "a Quat (an object with numbers x, y, z, w)", q);
   }
-  qx = x;
-  qy = y;
-  qz = z;
-  qw = w;
+  Q[0] = x;
+  Q[1] = y;
+  Q[2] = z;
+  Q[3] = w;
 }
 
 /** Throws the error for components that are not all finite numbers. */
@@ -60,6 +59,37 @@ function f32s(x, y, z, w) {
     typeof x === "number" && typeof y === "number" && typeof z === "number" && typeof w === "number" &&
     Number.isFinite(fround(x)) && Number.isFinite(fround(y)) && Number.isFinite(fround(z)) && Number.isFinite(fround(w))
   );
+}
+
+/**
+ * `setQ` of the kernel's results `K[0..4]`: read here, not passed (doubles passed to a call V8
+ * does not inline are boxed, an allocation each).
+ */
+function setK(func, out) {
+  if (out === null || typeof out !== "object" || Array.isArray(out) || typedArrayTag(out) !== undefined) {
+    return setQ(func, out, K[0], K[1], K[2], K[3]);
+  }
+  const x = K[0];
+  const y = K[1];
+  const z = K[2];
+  const w = K[3];
+  try {
+    out.x = x;
+    out.y = y;
+    out.z = z;
+    out.w = w;
+  } catch (e) {
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
+  }
+  return out;
+}
+
+/** Writes four operands of a kernel into `A[0..4]` (see kernels.js: kernels take no number arguments). */
+function stage4(x, y, z, w) {
+  A[0] = x;
+  A[1] = y;
+  A[2] = z;
+  A[3] = w;
 }
 
 /**
@@ -104,21 +134,18 @@ export function setQ(func, out, x, y, z, w) {
   return out;
 }
 
-/** Reads a vector given either as `x, y, z` numbers or as one array-like of 3; returns how many arguments it took. */
-export let vx = 0;
-export let vy = 0;
-export let vz = 0;
+/** Reads a vector given either as `x, y, z` numbers or as one array-like of 3 into `V`; returns how many arguments it took. */
 export function readV(func, name, a, b, c) {
   if (typeof a === "number") {
-    vx = a;
-    vy = num(func, `${name}[1]`, b);
-    vz = num(func, `${name}[2]`, c);
+    // (The names in messages are made only on failure: a template per call allocates.)
+    if (typeof b !== "number") num(func, `${name}[1]`, b);
+    if (typeof c !== "number") num(func, `${name}[2]`, c);
+    V[0] = a;
+    V[1] = b;
+    V[2] = c;
     return 3;
   }
-  const v = numbers(func, name, a, 3);
-  vx = v[0];
-  vy = v[1];
-  vz = v[2];
+  numbersInto(func, name, a, 3, V, 0);
   return 1;
 }
 
@@ -199,11 +226,12 @@ export class Quat {
     const used = readV(F, "axis", a, b, c);
     const angle = num(F, "angle", used === 3 ? d : b);
     const out = used === 3 ? e : c;
-    const x = vx;
-    const y = vy;
-    const z = vz;
-    if (!quatFromAxisAngle(x, y, z, angle)) twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ(F, out, K[0], K[1], K[2], K[3]);
+    const x = V[0];
+    const y = V[1];
+    const z = V[2];
+    stage4(x, y, z, angle);
+    if (!quatFromAxisAngle()) twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK(F, out);
   }
 
   /** The rotation of positional Euler angles `a, b, c` (radians) in `order` (default `"XYZ"`). */
@@ -214,8 +242,11 @@ export class Quat {
       num("Quat.fromEuler", "b", b);
       num("Quat.fromEuler", "c", c);
     }
-    if (!quatFromEuler(a, b, c, k)) twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ("Quat.fromEuler", out, K[0], K[1], K[2], K[3]);
+    A[0] = a;
+    A[1] = b;
+    A[2] = c;
+    if (!quatFromEuler(k)) twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK("Quat.fromEuler", out);
   }
 
   /** The rotation of a column-major 3x3 matrix (9 numbers). */
@@ -243,7 +274,7 @@ export class Quat {
     const F = "Quat.squad";
     const keys = [q0, q1, q2, q3].map((q, i) => {
       readQ(F, `q${i}`, q);
-      return [qx, qy, qz, qw];
+      return [Q[0], Q[1], Q[2], Q[3]];
     });
     num(F, "t", t);
     const io = I();
@@ -258,7 +289,7 @@ export class Quat {
     const F = "Quat.squadTangent";
     const keys = [prev, cur, next].map((q, i) => {
       readQ(F, ["prev", "cur", "next"][i], q);
-      return [qx, qy, qz, qw];
+      return [Q[0], Q[1], Q[2], Q[3]];
     });
     const io = I();
     for (let i = 0; i < 3; i++) for (let j = 0; j < 4; j++) io[4 * i + j] = keys[i][j];
@@ -278,15 +309,15 @@ export class Quat {
   copy(q) {
     readQ("Quat.copy", "this", this);
     readQ("Quat.copy", "q", q);
-    if (!f32s(qx, qy, qz, qw)) badComponents("Quat.copy", qx, qy, qz, qw);
-    return setQ("Quat.copy", this, fround(qx), fround(qy), fround(qz), fround(qw));
+    if (!f32s(Q[0], Q[1], Q[2], Q[3])) badComponents("Quat.copy", Q[0], Q[1], Q[2], Q[3]);
+    return setQ("Quat.copy", this, fround(Q[0]), fround(Q[1]), fround(Q[2]), fround(Q[3]));
   }
 
   /** A copy. */
   clone() {
     readQ("Quat.clone", "this", this);
-    if (!f32s(qx, qy, qz, qw)) badComponents("Quat.clone", qx, qy, qz, qw);
-    return new Quat(qx, qy, qz, qw);
+    if (!f32s(Q[0], Q[1], Q[2], Q[3])) badComponents("Quat.clone", Q[0], Q[1], Q[2], Q[3]);
+    return new Quat(Q[0], Q[1], Q[2], Q[3]);
   }
 
   /**
@@ -306,14 +337,19 @@ export class Quat {
     const bz = r.z;
     const bw = r.w;
     if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat("Quat.mul", "r", r);
-    if (!quatMul(ax, ay, az, aw, bx, by, bz, bw)) twin("Quat.mul", (O(), raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0)), 4);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ("Quat.mul", out, K[0], K[1], K[2], K[3]);
+    stage4(ax, ay, az, aw);
+    A[4] = bx;
+    A[5] = by;
+    A[6] = bz;
+    A[7] = bw;
+    if (!quatMul()) twin("Quat.mul", (O(), raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0)), 4);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK("Quat.mul", out);
   }
 
   /** The exact Hamilton product `this * r` of any two quaternions (not renormalized). */
   hamilton(r, out = undefined) {
     pair(this, "Quat.hamilton", HAMILTON, quatHamilton, r, "r", 0);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ("Quat.hamilton", out, K[0], K[1], K[2], K[3]);
+    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK("Quat.hamilton", out);
   }
 
   /** The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion. */
@@ -346,7 +382,8 @@ export class Quat {
   length() {
     const F = "Quat.length";
     readQ(F, "this", this);
-    if (!quatLength(qx, qy, qz, qw)) twin(F, (O(), raw.quat_length(qx, qy, qz, qw)), 1);
+    stage4(Q[0], Q[1], Q[2], Q[3]);
+    if (!quatLength()) twin(F, (O(), raw.quat_length(Q[0], Q[1], Q[2], Q[3])), 1);
     return K[0];
   }
 
@@ -375,11 +412,15 @@ export class Quat {
     const F = "Quat.rotateVec3";
     const used = readV(F, "v", a, b, c);
     const out = used === 3 ? d : b;
-    const x = vx;
-    const y = vy;
-    const z = vz;
+    const x = V[0];
+    const y = V[1];
+    const z = V[2];
     readQ(F, "this", this);
-    if (!quatRotateVec3(qx, qy, qz, qw, x, y, z)) twin(F, (O(), raw.quat_rotate_vec3(qx, qy, qz, qw, x, y, z)), 3);
+    stage4(Q[0], Q[1], Q[2], Q[3]);
+    A[4] = x;
+    A[5] = y;
+    A[6] = z;
+    if (!quatRotateVec3()) twin(F, (O(), raw.quat_rotate_vec3(Q[0], Q[1], Q[2], Q[3], x, y, z)), 3);
     if (out === undefined) {
       const v = new F32(3);
       v[0] = K[0];
@@ -399,7 +440,8 @@ export class Quat {
     const z = this.z;
     const w = this.w;
     if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat("Quat.toEuler", "this", this);
-    if (!quatToEuler(x, y, z, w, k)) twin("Quat.toEuler", (O(), raw.quat_to_euler(x, y, z, w, k)), 3);
+    stage4(x, y, z, w);
+    if (!quatToEuler(k)) twin("Quat.toEuler", (O(), raw.quat_to_euler(x, y, z, w, k)), 3);
     if (out === undefined) {
       const e = new F32(3);
       e[0] = K[0];
@@ -416,7 +458,7 @@ export class Quat {
     const k = order(F, ord);
     readQ(F, "this", this);
     O();
-    const r = raw.quat_is_gimbal_locked(qx, qy, qz, qw, k);
+    const r = raw.quat_is_gimbal_locked(Q[0], Q[1], Q[2], Q[3], k);
     if (r > 1) throw fail(F);
     return r === 1;
   }
@@ -427,7 +469,7 @@ export class Quat {
     const k = order(F, ord);
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_gimbal_lock_distance(qx, qy, qz, qw, k) !== 0) throw fail(F);
+    if (raw.quat_gimbal_lock_distance(Q[0], Q[1], Q[2], Q[3], k) !== 0) throw fail(F);
     return o[0];
   }
 
@@ -435,7 +477,8 @@ export class Quat {
   toMat3(out = undefined) {
     const F = "Quat.toMat3";
     readQ(F, "this", this);
-    if (!quatToMat3(qx, qy, qz, qw)) twin(F, (O(), raw.quat_to_mat3(qx, qy, qz, qw)), 9);
+    stage4(Q[0], Q[1], Q[2], Q[3]);
+    if (!quatToMat3()) twin(F, (O(), raw.quat_to_mat3(Q[0], Q[1], Q[2], Q[3])), 9);
     return result(F, out, K, 9);
   }
 
@@ -443,7 +486,8 @@ export class Quat {
   toMat4(out = undefined) {
     const F = "Quat.toMat4";
     readQ(F, "this", this);
-    if (!quatToMat4(qx, qy, qz, qw)) twin(F, (O(), raw.quat_to_mat4(qx, qy, qz, qw)), 16);
+    stage4(Q[0], Q[1], Q[2], Q[3]);
+    if (!quatToMat4()) twin(F, (O(), raw.quat_to_mat4(Q[0], Q[1], Q[2], Q[3])), 16);
     return result(F, out, K, 16);
   }
 
@@ -452,7 +496,7 @@ export class Quat {
     const F = "Quat.toAxisAngle";
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_to_axis_angle(qx, qy, qz, qw) !== 0) throw fail(F);
+    if (raw.quat_to_axis_angle(Q[0], Q[1], Q[2], Q[3]) !== 0) throw fail(F);
     return { axis: new F32([o[0], o[1], o[2]]), angle: o[3] };
   }
 
@@ -478,7 +522,7 @@ export class Quat {
     num(F, "t", t);
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_pow(qx, qy, qz, qw, t) !== 0) throw fail(F);
+    if (raw.quat_pow(Q[0], Q[1], Q[2], Q[3], t) !== 0) throw fail(F);
     return give(F, out, o);
   }
 
@@ -486,12 +530,12 @@ export class Quat {
   swingTwist(a, b, c) {
     const F = "Quat.swingTwist";
     readV(F, "axis", a, b, c);
-    const x = vx;
-    const y = vy;
-    const z = vz;
+    const x = V[0];
+    const y = V[1];
+    const z = V[2];
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_swing_twist(qx, qy, qz, qw, x, y, z) !== 0) throw fail(F);
+    if (raw.quat_swing_twist(Q[0], Q[1], Q[2], Q[3], x, y, z) !== 0) throw fail(F);
     return { swing: new Quat(o[0], o[1], o[2], o[3]), twist: new Quat(o[4], o[5], o[6], o[7]) };
   }
 
@@ -499,7 +543,7 @@ export class Quat {
   toArray(out = undefined, offset = 0) {
     const F = "Quat.toArray";
     readQ(F, "this", this);
-    const v = [qx, qy, qz, qw];
+    const v = [Q[0], Q[1], Q[2], Q[3]];
     if (out === undefined) return new F32(v);
     const at = num(F, "offset", offset);
     if (!Number.isInteger(at) || at < 0) throw new RangeError(`${F}: \`offset\` must be a non-negative integer, got ${at}`);
@@ -509,13 +553,13 @@ export class Quat {
   /** `[x, y, z, w]`, for `JSON.stringify`. */
   toJSON() {
     readQ("Quat.toJSON", "this", this);
-    return [qx, qy, qz, qw];
+    return [Q[0], Q[1], Q[2], Q[3]];
   }
 
   /** `"Quat(x, y, z, w)"` with the shortest decimals that read back as the same f32. */
   toString() {
     readQ("Quat.toString", "this", this);
-    return `Quat(${f32String(qx)}, ${f32String(qy)}, ${f32String(qz)}, ${f32String(qw)})`;
+    return `Quat(${f32String(Q[0])}, ${f32String(Q[1])}, ${f32String(Q[2])}, ${f32String(Q[3])})`;
   }
 }
 
@@ -527,8 +571,9 @@ function unary(self, F, kernel, f, out) {
   const z = self.z;
   const w = self.w;
   if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat(F, "this", self);
-  if (kernel === null || !kernel(x, y, z, w)) twin(F, (O(), f(x, y, z, w)), 4);
-  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ(F, out, K[0], K[1], K[2], K[3]);
+  stage4(x, y, z, w);
+  if (kernel === null || !kernel()) twin(F, (O(), f(x, y, z, w)), 4);
+  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK(F, out);
 }
 
 // What `raw.quat_interp` computes (see crates/nodrift-wasm/src/quat.rs).
@@ -550,21 +595,33 @@ function interp(self, F, kind, kernel, b, t, out) {
   const bw = b.w;
   if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
   if (typeof t !== "number") num(F, "t", t);
-  if (kernel === null || !kernel(ax, ay, az, aw, bx, by, bz, bw, t)) {
+  stage4(ax, ay, az, aw);
+  A[4] = bx;
+  A[5] = by;
+  A[6] = bz;
+  A[7] = bw;
+  A[8] = t;
+  if (kernel === null || !kernel()) {
     twin(F, (O(), raw.quat_interp(kind, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
   }
-  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setQ(F, out, K[0], K[1], K[2], K[3]);
+  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK(F, out);
 }
 
 /** `raw.quat_pair(op)` of `self` and `r` (named `name`), by its kernel where it can: into `K`. */
 function pair(self, F, op, kernel, r, name, epsilon) {
   readQ(F, "this", self);
-  const ax = qx;
-  const ay = qy;
-  const az = qz;
-  const aw = qw;
+  const ax = Q[0];
+  const ay = Q[1];
+  const az = Q[2];
+  const aw = Q[3];
   readQ(F, name, r);
-  if (!kernel(ax, ay, az, aw, qx, qy, qz, qw, epsilon)) twin(F, (O(), raw.quat_pair(op, ax, ay, az, aw, qx, qy, qz, qw, epsilon)), 1 + 3 * (op === HAMILTON));
+  stage4(ax, ay, az, aw);
+  A[4] = Q[0];
+  A[5] = Q[1];
+  A[6] = Q[2];
+  A[7] = Q[3];
+  A[8] = epsilon;
+  if (!kernel()) twin(F, (O(), raw.quat_pair(op, ax, ay, az, aw, Q[0], Q[1], Q[2], Q[3], epsilon)), 1 + 3 * (op === HAMILTON));
 }
 
 function fromVectors(F, kind, names, a, b) {

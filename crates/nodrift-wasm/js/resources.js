@@ -6,7 +6,7 @@
 // frees what the garbage collector finds unreachable and unfreed.
 import * as raw from "./nodrift_bg.js";
 import { F32, count, finite32, num, numbers, object } from "./args.js";
-import { Quat, qw, qx, qy, qz, readQ, readV, vx, vy, vz } from "./quat.js";
+import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { Trs } from "./trs.js";
 import { O, RATES, SOURCES, STRATEGIES, describe, fail, wasmMemory } from "./wasm.js";
 
@@ -156,7 +156,7 @@ export class TransformPool {
     object(F, "trs", trs, "a Trs");
     const tv = numbers(F, "trs.translation", trs.translation, 3);
     readQ(F, "trs.rotation", trs.rotation);
-    const q = [qx, qy, qz, qw];
+    const q = [Q[0], Q[1], Q[2], Q[3]];
     const sv = numbers(F, "trs.scale", trs.scale, 3);
     for (const v of [...tv, ...q, ...sv]) finite32(F, "trs", v);
     // Views taken after every argument was read: a getter may have grown memory or freed this.
@@ -181,7 +181,7 @@ export class TransformPool {
     const F = "TransformPool.setRotation";
     const i = TransformPool.#index(this, F, index);
     readQ(F, "rotation", q);
-    const v = [qx, qy, qz, qw];
+    const v = [Q[0], Q[1], Q[2], Q[3]];
     for (const x of v) finite32(F, "rotation", x);
     TransformPool.#view(this, F, 1).set(v, 4 * i);
     return this;
@@ -190,7 +190,7 @@ export class TransformPool {
   static #setVec(self, F, name, k, index, a, b, c) {
     const i = TransformPool.#index(self, F, index);
     readV(F, name, a, b, c);
-    const v = [vx, vy, vz];
+    const v = [V[0], V[1], V[2]];
     for (const x of v) finite32(F, name, x);
     TransformPool.#view(self, F, k).set(v, 3 * i);
     return self;

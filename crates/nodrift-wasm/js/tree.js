@@ -11,7 +11,7 @@
 // `InstancedMesh` wants when instance `i` is node `i`.
 import * as raw from "./nodrift_bg.js";
 import { F32, count, finite, finite32, numbers, object, result, taLength, taSet, typeError, typedArrayTag } from "./args.js";
-import { Quat, qw, qx, qy, qz, readQ, readV, vx, vy, vz } from "./quat.js";
+import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { bufferHandle, bufferView, freed, notMade } from "./resources.js";
 import { O, describe, fail, wasmMemory } from "./wasm.js";
 
@@ -60,7 +60,7 @@ function finite3f(F, name, v) {
 /** `[x, y, z, w]` of a rotation argument, each finite as an f32. */
 function rotation(F, name, q) {
   readQ(F, name, q);
-  const r = [qx, qy, qz, qw];
+  const r = [Q[0], Q[1], Q[2], Q[3]];
   for (let i = 0; i < 4; i++) finite32(F, `${name}.${"xyzw"[i]}`, r[i]);
   return r;
 }
@@ -257,7 +257,7 @@ export class TransformTree {
     TransformTree.#live(this, F);
     const i = nodeId(F, "id", id);
     readV(F, "translation", a, b, c);
-    const v = finite3(F, "translation", [vx, vy, vz]);
+    const v = finite3(F, "translation", [V[0], V[1], V[2]]);
     const h = TransformTree.#live(this, F);
     if (raw.tree_set_translation(h, i, v[0], v[1], v[2]) !== 0) throw fail(F);
     return this;
@@ -280,7 +280,7 @@ export class TransformTree {
     TransformTree.#live(this, F);
     const i = nodeId(F, "id", id);
     readV(F, "scale", a, b, c);
-    const v = finite3f(F, "scale", [vx, vy, vz]);
+    const v = finite3f(F, "scale", [V[0], V[1], V[2]]);
     const h = TransformTree.#live(this, F);
     if (raw.tree_set_scale(h, i, v[0], v[1], v[2]) !== 0) throw fail(F);
     return this;

@@ -3,28 +3,82 @@
 // decomposition, and every error, come from the core through one wasm call.
 import * as raw from "./nodrift_bg.js";
 import { F32, finite, finite32, numbers, numbersInto, object, result, typeError, writable, writeInto } from "./args.js";
-import { K, trsInverse, trsLerp, trsMul, trsToMat4, trsTransform } from "./kernels.js";
-import { Quat, f32String, putMatrix, qw, qx, qy, qz, readQ, readV, setQ, twin, vx, vy, vz } from "./quat.js";
+import { A, K, trsInverse, trsLerp, trsMul, trsToMat4, trsTransform } from "./kernels.js";
+import { f32String, putMatrix, Q, Quat, readQ, readV, setQ, twin, V } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
 // The numbers of the last one or two transforms read by `readT`: `this` at 0, `other` at 10,
-// each as translation, rotation, scale. Read into this buffer, so that reading allocates nothing.
+// each as translation, rotation, scale. Read into this buffer, so that reading allocates
+// nothing; `S` stages one field. Callers copy what they need before reading the next value
+// (a getter may call back into nodrift, which reads transforms too).
 const T = new Float64Array(20);
+const S = new Float64Array(3);
 
-/** Reads a transform-like `{translation, rotation, scale}` into `T[at .. at + 10]`. */
+// The names of the fields in messages, made once (a template per call allocates).
+const FIELDS = {
+  this: ["this.translation", "this.rotation", "this.scale"],
+  other: ["other.translation", "other.rotation", "other.scale"],
+};
+
+/** Reads a transform-like `{translation, rotation, scale}` (named `name`) into `T[at .. at + 10]`. */
 function readT(func, name, v, at = 0) {
   object(func, name, v, "a Trs (an object with translation, rotation and scale)");
+  const f = FIELDS[name];
   const t = v.translation;
   const r = v.rotation;
   const s = v.scale;
-  numbersInto(func, `${name}.translation`, t, 3, T, at);
-  // Copied at once: reading the scale may run user code that reads other quaternions.
-  readQ(func, `${name}.rotation`, r);
-  T[at + 3] = qx;
-  T[at + 4] = qy;
-  T[at + 5] = qz;
-  T[at + 6] = qw;
-  numbersInto(func, `${name}.scale`, s, 3, T, at + 7);
+  numbersInto(func, f[0], t, 3, S, 0);
+  const t0 = S[0];
+  const t1 = S[1];
+  const t2 = S[2];
+  readQ(func, f[1], r);
+  const rx = Q[0];
+  const ry = Q[1];
+  const rz = Q[2];
+  const rw = Q[3];
+  numbersInto(func, f[2], s, 3, S, 0);
+  T[at] = t0;
+  T[at + 1] = t1;
+  T[at + 2] = t2;
+  T[at + 3] = rx;
+  T[at + 4] = ry;
+  T[at + 5] = rz;
+  T[at + 6] = rw;
+  T[at + 7] = S[0];
+  T[at + 8] = S[1];
+  T[at + 9] = S[2];
+}
+
+/** Reads `self` into T[0..10] and `other` into T[10..20], then stages both in `A` for a kernel. */
+function readPair(F, self, other) {
+  readT(F, "this", self, 0);
+  const a0 = T[0];
+  const a1 = T[1];
+  const a2 = T[2];
+  const a3 = T[3];
+  const a4 = T[4];
+  const a5 = T[5];
+  const a6 = T[6];
+  const a7 = T[7];
+  const a8 = T[8];
+  const a9 = T[9];
+  readT(F, "other", other, 10);
+  T[0] = a0;
+  T[1] = a1;
+  T[2] = a2;
+  T[3] = a3;
+  T[4] = a4;
+  T[5] = a5;
+  T[6] = a6;
+  T[7] = a7;
+  T[8] = a8;
+  T[9] = a9;
+  for (let i = 0; i < 20; i++) A[i] = T[i];
+}
+
+/** Stages T[0..10] in `A` for a kernel. */
+function stage1() {
+  for (let i = 0; i < 10; i++) A[i] = T[i];
 }
 
 /** The ten numbers `K[0..10]` as `out` (a new Trs when undefined). */
@@ -111,10 +165,10 @@ function store(F, self, key, value) {
 /** A new Quat of the rotation argument, each component finite as an f32. */
 function rotationOf(F, rotation) {
   readQ(F, "rotation", rotation);
-  const x = qx;
-  const y = qy;
-  const z = qz;
-  const w = qw;
+  const x = Q[0];
+  const y = Q[1];
+  const z = Q[2];
+  const w = Q[3];
   if (!(Number.isFinite(Math.fround(x)) && Number.isFinite(Math.fround(y)) && Number.isFinite(Math.fround(z)) && Number.isFinite(Math.fround(w)))) {
     finite32(F, "rotation.x", x);
     finite32(F, "rotation.y", y);
@@ -167,7 +221,7 @@ export class Trs {
     const F = "Trs.setTranslation";
     if (this == null) notTrs(F, this);
     readV(F, "translation", a, b, c);
-    writeInto(F, "this.translation", this.translation, finite3(F, "translation", [vx, vy, vz]));
+    writeInto(F, "this.translation", this.translation, finite3(F, "translation", [V[0], V[1], V[2]]));
     return this;
   }
 
@@ -184,7 +238,7 @@ export class Trs {
     const F = "Trs.setScale";
     if (this == null) notTrs(F, this);
     readV(F, "scale", a, b, c);
-    writeInto(F, "this.scale", this.scale, finite3(F, "scale", [vx, vy, vz]));
+    writeInto(F, "this.scale", this.scale, finite3(F, "scale", [V[0], V[1], V[2]]));
     return this;
   }
 
@@ -247,8 +301,7 @@ export class Trs {
   /** The exact product `this * other` as a column-major matrix, shear and all. */
   mulMatrix(other, out = undefined) {
     const F = "Trs.mulMatrix";
-    readT(F, "this", this, 0);
-    readT(F, "other", other, 10);
+    readPair(F, this, other);
     const o = O();
     if (rawPair(MUL_MATRIX, 0) !== 0) throw fail(F);
     return result(F, out, o, 16);
@@ -272,8 +325,7 @@ export class Trs {
   /** Whether translation, rotation and scale are each within `epsilon` (default 1e-6) component-wise. */
   equals(other, epsilon = 1e-6) {
     const F = "Trs.equals";
-    readT(F, "this", this, 0);
-    readT(F, "other", other, 10);
+    readPair(F, this, other);
     if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
     for (let i = 0; i < 10; i++) if (!(Math.abs(T[i] - T[10 + i]) <= epsilon)) return false;
     return true;
@@ -324,23 +376,23 @@ function single(self, F, op) {
 
 function inverse(self, F, out) {
   readT(F, "this", self);
-  if (!trsInverse(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9])) twin(F, (O(), rawSingle(INVERSE)), 10);
+  stage1();
+  if (!trsInverse()) twin(F, (O(), rawSingle(INVERSE)), 10);
   return give(F, out);
 }
 
 function matrixOf(self, F, op, out) {
   if (op !== TO_MAT4) return result(F, out, single(self, F, op), 16);
   readT(F, "this", self);
-  if (!trsToMat4(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9])) twin(F, (O(), rawSingle(TO_MAT4)), 16);
+  stage1();
+  if (!trsToMat4()) twin(F, (O(), rawSingle(TO_MAT4)), 16);
   return result(F, out, K, 16);
 }
 
 function pair(self, F, op, other, t, out) {
-  readT(F, "this", self, 0);
-  readT(F, "other", other, 10);
-  const ok = op === MUL
-    ? trsMul(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], T[10], T[11], T[12], T[13], T[14], T[15], T[16], T[17], T[18], T[19])
-    : trsLerp(T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], T[10], T[11], T[12], T[13], T[14], T[15], T[16], T[17], T[18], T[19], t);
+  readPair(F, self, other);
+  A[20] = t;
+  const ok = op === MUL ? trsMul() : trsLerp();
   if (!ok) twin(F, (O(), rawPair(op, t)), 10);
   return give(F, out);
 }
@@ -348,11 +400,15 @@ function pair(self, F, op, other, t, out) {
 function transform(self, F, point, a, b, c, d) {
   const used = readV(F, point ? "point" : "vector", a, b, c);
   const out = used === 3 ? d : b;
-  const x = vx;
-  const y = vy;
-  const z = vz;
+  const x = V[0];
+  const y = V[1];
+  const z = V[2];
   readT(F, "this", self);
-  if (!trsTransform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], x, y, z)) {
+  stage1();
+  A[10] = x;
+  A[11] = y;
+  A[12] = z;
+  if (!trsTransform(point)) {
     twin(F, (O(), raw.trs_transform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], x, y, z)), 3);
   }
   if (out === undefined) {
