@@ -2,7 +2,7 @@
 // before anything touches wasm memory, so a getter or `valueOf` that throws, frees or
 // re-enters cannot leave anything half done. Numbers must be numbers: strings, BigInts and
 // objects with `valueOf` are refused (a TypeError naming the argument), never converted.
-import { describe } from "./wasm.js";
+import { clip, describe } from "./wasm.js";
 
 const TA = Object.getPrototypeOf(Float32Array.prototype);
 const getter = (key) => Object.getOwnPropertyDescriptor(TA, key).get;
@@ -141,7 +141,7 @@ export function writeInto(func, name, out, values, offset = 0) {
   try {
     for (let i = 0; i < values.length; i++) out[offset + i] = values[i];
   } catch (e) {
-    throw new TypeError(`${func}: could not write the result into \`${name}\`: ${e?.message ?? e}`);
+    throw new TypeError(`${func}: could not write the result into \`${name}\`: ${clip(e?.message ?? e)}`);
   }
   return out;
 }

@@ -7,7 +7,7 @@ import {
   A, K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
   quatLength, quatMul, quatNlerp, quatNormalize, quatRotateVec3, quatSlerp, quatToEuler, quatToMat3, quatToMat4,
 } from "./kernels.js";
-import { I, O, fail, order } from "./wasm.js";
+import { clip, fail, I, O, order } from "./wasm.js";
 
 const fround = Math.fround;
 
@@ -79,7 +79,7 @@ function setK(func, out) {
     out.z = z;
     out.w = w;
   } catch (e) {
-    throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
   }
   return out;
 }
@@ -129,7 +129,7 @@ export function setQ(func, out, x, y, z, w) {
     out.z = z;
     out.w = w;
   } catch (e) {
-    throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
   }
   return out;
 }

@@ -8,7 +8,7 @@ import * as raw from "./nodrift_bg.js";
 import { F32, count, finite32, num, numbers, object } from "./args.js";
 import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { Trs } from "./trs.js";
-import { O, RATES, SOURCES, STRATEGIES, describe, fail, wasmMemory } from "./wasm.js";
+import { clip, describe, fail, O, RATES, SOURCES, STRATEGIES, wasmMemory } from "./wasm.js";
 
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 
@@ -239,7 +239,7 @@ export class DriftSimulator {
     if (options !== undefined && options !== null) {
       object(F, "options", options, "an object of options");
       for (const key of Object.keys(options)) {
-        if (!OPTIONS.includes(key)) throw new Error(`${F}: unknown option \`${key}\` (known: ${OPTIONS.join(", ")})`);
+        if (!OPTIONS.includes(key)) throw new Error(`${F}: unknown option \`${clip(key)}\` (known: ${OPTIONS.join(", ")})`);
         const v = options[key];
         if (v === undefined) continue;
         const name = `options.${key}`;

@@ -13,7 +13,7 @@ import * as raw from "./nodrift_bg.js";
 import { F32, count, finite, finite32, numbers, object, result, taLength, taSet, typeError, typedArrayTag } from "./args.js";
 import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { bufferHandle, bufferView, freed, notMade } from "./resources.js";
-import { O, describe, fail, wasmMemory } from "./wasm.js";
+import { clip, describe, fail, O, wasmMemory } from "./wasm.js";
 
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 const MAX_TREE = 2 ** 22;
@@ -494,7 +494,7 @@ export class TransformTree {
     if (options !== undefined && options !== null) {
       object(F, "options", options, "an object of options ({ keepWorld })");
       for (const key of Object.keys(options)) {
-        if (!OPTIONS.includes(key)) throw new Error(`${F}: unknown option \`${key}\` (known: ${OPTIONS.join(", ")})`);
+        if (!OPTIONS.includes(key)) throw new Error(`${F}: unknown option \`${clip(key)}\` (known: ${OPTIONS.join(", ")})`);
       }
       const k = options.keepWorld;
       if (k !== undefined && typeof k !== "boolean") throw typeError(F, "options.keepWorld", "a boolean", k);

@@ -5,7 +5,7 @@ import * as raw from "./nodrift_bg.js";
 import { F32, finite, finite32, numbers, numbersInto, object, result, typeError, writable, writeInto } from "./args.js";
 import { A, K, trsInverse, trsLerp, trsMul, trsToMat4, trsTransform } from "./kernels.js";
 import { f32String, putMatrix, Q, Quat, readQ, readV, setQ, twin, V } from "./quat.js";
-import { O, fail } from "./wasm.js";
+import { clip, fail, O } from "./wasm.js";
 
 // The numbers of the last one or two transforms read by `readT`: `this` at 0, `other` at 10,
 // each as translation, rotation, scale. Read into this buffer, so that reading allocates
@@ -109,7 +109,7 @@ function give(func, out) {
     s[1] = s1;
     s[2] = s2;
   } catch (e) {
-    throw new TypeError(`${func}: could not write the result into \`out\`: ${e?.message ?? e}`);
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
   }
   setQ(func, r, rx, ry, rz, rw);
   return out;
@@ -158,7 +158,7 @@ function store(F, self, key, value) {
   try {
     self[key] = value;
   } catch (e) {
-    throw new TypeError(`${F}: could not write \`this.${key}\`: ${e?.message ?? e}`);
+    throw new TypeError(`${F}: could not write \`this.${key}\`: ${clip(e?.message ?? e)}`);
   }
 }
 

@@ -110,6 +110,15 @@ export function order(func, name) {
   return j;
 }
 
+/**
+ * User text quoted in an error message, cut to `max` characters: a message never holds more
+ * than a glimpse of what was passed (an option name of 2^25 characters, a getter's error).
+ */
+export function clip(text, max = 60) {
+  const s = String(text);
+  return s.length > max ? `${s.slice(0, max)}... (${s.length} characters)` : s;
+}
+
 /** What a value is, for error messages. */
 export function describe(v) {
   if (v === null) return "null";
