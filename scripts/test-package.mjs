@@ -9,6 +9,7 @@
 import { mkdirSync, readdirSync, rmSync } from "node:fs";
 import { join } from "node:path";
 import { fail, machineNode, node24, nodeVersion, root, run, runCapture, withChromium } from "./lib.mjs";
+import { twinsInChromium } from "./twins-chromium.mjs";
 
 const started = Date.now();
 const step = (what) => console.log(`\n== test-package: ${what}`);
@@ -78,5 +79,10 @@ for (const [name, dir, path] of [
     console.log(`test-package: ${name}: ${Object.keys(result).length} checks passed in Chromium`);
   }, { console: ["error", "warning"], serve: dir });
 }
+
+// The JS kernels against their wasm twins in Chromium, as tests/js/twins.test.mjs does in Node:
+// 10^6 inputs per kernel here (about a minute); `npm run test:twins` runs 10^7 in every runtime.
+step("the JS kernels against their wasm twins in headless Chromium (tests/twins/index.html)");
+await twinsInChromium(Number(process.env.NODRIFT_TWIN_SAMPLES ?? 1e6));
 
 console.log(`\ntest-package: all passed in ${((Date.now() - started) / 1000).toFixed(0)} s`);

@@ -1,6 +1,7 @@
 // The JS kernels of the value classes against their wasm twins, bit for bit (the body is
-// tests/twins/twins.mjs; tests/twins/index.html runs the same in Chromium). 10^7 inputs per
-// kernel by default; NODRIFT_TWIN_SAMPLES sets another count.
+// tests/twins/twins.mjs; tests/twins/index.html runs the same in Chromium). 10^6 inputs per
+// kernel in `npm test` (about a minute); NODRIFT_TWIN_SAMPLES sets another count, and
+// `npm run test:twins` runs 10^7 in Node 20, Node 24 and Chromium.
 import assert from "node:assert/strict";
 import { test } from "node:test";
 import init from "../../dist/nodrift.js";
@@ -10,7 +11,7 @@ import { EULER_ORDERS, O } from "../../dist/wasm.js";
 import { runTwins } from "../twins/twins.mjs";
 
 await init();
-const samples = Number(process.env.NODRIFT_TWIN_SAMPLES ?? 1e7);
+const samples = Number(process.env.NODRIFT_TWIN_SAMPLES ?? 1e6);
 
 test(`every JS kernel gives its wasm twin's bits (${samples} inputs each)`, () => {
   const { report, untested, exported } = runTwins({ kernels, raw, out: O, orders: EULER_ORDERS.length, samples });

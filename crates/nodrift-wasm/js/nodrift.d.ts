@@ -33,7 +33,11 @@ export type EulerOrder =
 /** A 3-vector: a plain array, a `Float32Array`, three.js `Vector3.toArray()`, ... */
 export type Vec3Like = ArrayLike<number>;
 
-/** Anything with numeric `x y z w`: a `Quat`, a copy of one (`{...q}`), a three.js `Quaternion`. */
+/**
+ * Anything with numeric `x y z w`: a `Quat`, a copy of one (`{...q}`), a three.js `Quaternion`.
+ * As the `out` of a `Quat` method, an array or typed array of length 4 is also accepted and
+ * filled as `[x, y, z, w]` (as `toArray(out)` fills it); another length throws `WRONG_LENGTH`.
+ */
 export interface QuatLike {
   x: number;
   y: number;
@@ -121,6 +125,9 @@ export class Quat implements QuatLike {
   /** The rotation of `angle` radians about `axis` (any non-zero length; right-handed). @throws code ZERO_LENGTH, NON_FINITE. */
   static fromAxisAngle(axis: Vec3Like, angle: number): Quat;
   static fromAxisAngle(ax: number, ay: number, az: number, angle: number): Quat;
+  /** The same, written into `out` (no allocation); returns `out`. */
+  static fromAxisAngle<T extends QuatLike>(axis: Vec3Like, angle: number, out: T): T;
+  static fromAxisAngle<T extends QuatLike>(ax: number, ay: number, az: number, angle: number, out: T): T;
   /**
    * The rotation of positional Euler angles (radians): `fromEuler(a, b, c, "YXZ") = qY(a) qX(b) qZ(c)`.
    * three.js names angles by axis: `new THREE.Euler(x, y, z, "YXZ")` is `Quat.fromEuler(y, x, z, "YXZ")`.
