@@ -170,9 +170,12 @@ export function twins(k, raw, orders) {
     m.related(x, 4);
   };
   const q4 = (m, x) => m.quat(x, 0);
-  // Kernels read their operands from `k.A`, which the runner fills from the sample first.
-  const kq8 = (f) => () => f();
-  const kq4 = (f) => () => f();
+  // Quaternion kernels take f32 arguments (callers round them, as the wasm boundary does);
+  // transform kernels read `k.A`, a Float32Array the runner fills from the sample first.
+  const f = Math.fround;
+  const kq8 = (g) => (x) => g(f(x[0]), f(x[1]), f(x[2]), f(x[3]), f(x[4]), f(x[5]), f(x[6]), f(x[7]));
+  const kq4 = (g) => (x) => g(f(x[0]), f(x[1]), f(x[2]), f(x[3]));
+  const kq9 = (g) => (x) => g(f(x[0]), f(x[1]), f(x[2]), f(x[3]), f(x[4]), f(x[5]), f(x[6]), f(x[7]), f(x[8]));
   const pair = (op) => (x) => raw.quat_pair(op, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
   const rq4 = (f) => (x) => f(x[0], x[1], x[2], x[3]);
   const trsPair = (m, x) => {
@@ -195,7 +198,7 @@ export function twins(k, raw, orders) {
         q8(m, x);
         x[8] = m.pick(L3);
       },
-      js: () => k.quatEquals(),
+      js: kq9(k.quatEquals),
       wasm: pair(4),
     }),
     quatConjugate: T(4, { complete: true, make: q4, js: kq4(k.quatConjugate), wasm: rq4(raw.quat_conjugate) }),
@@ -212,7 +215,7 @@ export function twins(k, raw, orders) {
         x[5] = m.vec();
         x[6] = m.vec();
       },
-      js: () => k.quatRotateVec3(),
+      js: (x) => k.quatRotateVec3(f(x[0]), f(x[1]), f(x[2]), f(x[3]), f(x[4]), f(x[5]), f(x[6])),
       wasm: (x) => raw.quat_rotate_vec3(x[0], x[1], x[2], x[3], x[4], x[5], x[6]),
     }),
     quatFromAxisAngle: T(4, {
@@ -235,7 +238,7 @@ export function twins(k, raw, orders) {
         // Now and then one past the last order, which the kernel declines and the twin rejects.
         x[3] = m.pick(orderList);
       },
-      js: (x) => k.quatFromEuler(x[3]),
+      js: (x) => k.quatFromEuler(f(x[0]), f(x[1]), f(x[2]), x[3]),
       wasm: (x) => raw.quat_from_euler(x[0], x[1], x[2], x[3]),
     }),
     quatToEuler: T(3, {
@@ -252,10 +255,7 @@ export function twins(k, raw, orders) {
         const o = x[4] % 12;
         const singular = o < 6 ? m.pick(L5) : m.pick(L6);
         const mid = u === 1 ? singular : singular + (m.pick(L7) * 2 ** -(m.pick(L8)));
-        k.A[0] = m.vec() % 3;
-        k.A[1] = mid;
-        k.A[2] = m.vec() % 3;
-        if (!k.quatFromEuler(x[4])) {
+        if (!k.quatFromEuler(Math.fround(m.vec() % 3), Math.fround(mid), Math.fround(m.vec() % 3), x[4])) {
           m.quat(x, 0);
           return;
         }
@@ -264,7 +264,7 @@ export function twins(k, raw, orders) {
         x[2] = k.K[2];
         x[3] = k.K[3];
       },
-      js: (x) => k.quatToEuler(x[4]),
+      js: (x) => k.quatToEuler(f(x[0]), f(x[1]), f(x[2]), f(x[3]), x[4]),
       wasm: (x) => raw.quat_to_euler(x[0], x[1], x[2], x[3], x[4]),
     }),
     quatSlerp: T(4, {
@@ -273,7 +273,7 @@ export function twins(k, raw, orders) {
         q8(m, x);
         x[8] = m.param();
       },
-      js: () => k.quatSlerp(),
+      js: kq9(k.quatSlerp),
       wasm: (x) => raw.quat_interp(0, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
     }),
     quatNlerp: T(4, {
@@ -282,7 +282,7 @@ export function twins(k, raw, orders) {
         q8(m, x);
         x[8] = m.param();
       },
-      js: () => k.quatNlerp(),
+      js: kq9(k.quatNlerp),
       wasm: (x) => raw.quat_interp(2, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
     }),
     trsToMat4: T(16, {

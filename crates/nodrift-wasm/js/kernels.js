@@ -9,8 +9,9 @@
 // fdlibm kernels below (`sinCos`, `atan2`), never `Math.sin`-style builtins, which engines
 // implement differently.
 //
-// Every kernel reads its operands from `A` (plain numbers), rounds them to f32 as the wasm
-// boundary does, writes its results into `K` and returns `true`; it returns `false`, writing nothing the caller may
+// Every kernel takes f32 operands (a quaternion kernel as arguments the caller has rounded with
+// `Math.fround`, a transform kernel from `A`, which rounds them as they are stored), as the wasm
+// boundary rounds its `f32` arguments; it writes its results into `K` and returns `true`; it returns `false`, writing nothing the caller may
 // read, where the core would fail or take a path that is not ported (huge angles, slerp
 // inputs the series cannot take, a TRS product that must be decomposed). The caller then
 // calls the wasm twin, which gives the result or the error. So a kernel and its twin never
@@ -21,22 +22,31 @@
 // its twin, bit for bit, and fails for an export it does not know.
 import { EULER_PERMUTATIONS, SLERP_SERIES } from "./wasm.js";
 
-const fr = Math.fround;
-const abs = Math.abs;
-const sqrt = Math.sqrt;
-const isFinite = Number.isFinite;
+// `var`, not `const`: see OP and RS below.
+var fr = Math.fround;
+var abs = Math.abs;
+var sqrt = Math.sqrt;
+var isFinite = Number.isFinite;
 const PI = Math.PI;
 const FRAC_PI_2 = PI / 2;
 const FRAC_PI_4 = PI / 4;
 
 /**
- * The operands of the next kernel call: callers write them here (a kernel takes no number
- * arguments: doubles passed to a call that V8 does not inline are boxed, one allocation each,
- * while stores into a Float64Array are not). Each kernel lists what it reads at its top.
+ * The operands of the next transform kernel call (10 to 21 numbers): callers write them here.
+ * A Float32Array, so a store rounds to f32 exactly as the wasm boundary rounds an `f32`
+ * argument. (Doubles passed to a call that V8 does not inline are boxed, one allocation each;
+ * stores into a typed array are not. The quaternion kernels are small enough to be inlined,
+ * so they take arguments: V8 inlines a function of at most 460 bytes of bytecode.)
  */
-export const A = new Float64Array(24);
+export const A = new Float32Array(24);
 /** The results of the last kernel (read them at once: the next kernel overwrites them). */
 export const K = new Float64Array(16);
+
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var OP = A;
+var RS = K;
 
 // ---------------------------------------------------------------------------------------------
 // fdlibm's sin, cos and atan2: ports of crates/nodrift/src/fmath.rs, constant for constant.
@@ -157,23 +167,7 @@ function finite4(x, y, z, w) {
 }
 
 // twin: quat_pair(MUL) -> nodrift::quat::mul
-export function quatMul() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const aw = A[3];
-  const bx = A[4];
-  const by = A[5];
-  const bz = A[6];
-  const bw = A[7];
-  const x0 = fr(ax);
-  const y0 = fr(ay);
-  const z0 = fr(az);
-  const w0 = fr(aw);
-  const x1 = fr(bx);
-  const y1 = fr(by);
-  const z1 = fr(bz);
-  const w1 = fr(bw);
+export function quatMul(x0, y0, z0, w0, x1, y1, z1, w1) {
   if (!finite4(x0, y0, z0, w0) || !finite4(x1, y1, z1, w1)) return false;
   const x = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
   const y = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
@@ -184,82 +178,40 @@ export function quatMul() {
   if (abs(n - 1.0) < 1e-4) k = 1.5 - 0.5 * n;
   else if (n > 0.0) k = 1.0 / sqrt(n);
   else return false;
-  K[0] = fr(x * k);
-  K[1] = fr(y * k);
-  K[2] = fr(z * k);
-  K[3] = fr(w * k);
+  RS[0] = fr(x * k);
+  RS[1] = fr(y * k);
+  RS[2] = fr(z * k);
+  RS[3] = fr(w * k);
   return true;
 }
 
-/** glam's f32 `Quat * Quat` as its SIMD128 code computes it (lane by lane) into `K[at..]`. */
+/** glam's f32 `Quat * Quat` as its SIMD128 code computes it (lane by lane) into `RS[at..]`. */
 function hamiltonF32(ax, ay, az, aw, bx, by, bz, bw, at) {
-  K[at] = fr(fr(fr(aw * bx) + fr(ax * bw)) + fr(fr(ay * bz) - fr(az * by)));
-  K[at + 1] = fr(fr(fr(aw * by) - fr(ax * bz)) + fr(fr(ay * bw) + fr(az * bx)));
-  K[at + 2] = fr(fr(fr(aw * bz) + fr(ax * by)) + fr(fr(az * bw) - fr(ay * bx)));
-  K[at + 3] = fr(fr(fr(aw * bw) - fr(ax * bx)) + fr(-fr(ay * by) - fr(az * bz)));
+  RS[at] = fr(fr(fr(aw * bx) + fr(ax * bw)) + fr(fr(ay * bz) - fr(az * by)));
+  RS[at + 1] = fr(fr(fr(aw * by) - fr(ax * bz)) + fr(fr(ay * bw) + fr(az * bx)));
+  RS[at + 2] = fr(fr(fr(aw * bz) + fr(ax * by)) + fr(fr(az * bw) - fr(ay * bx)));
+  RS[at + 3] = fr(fr(fr(aw * bw) - fr(ax * bx)) + fr(-fr(ay * by) - fr(az * bz)));
 }
 
 // twin: quat_pair(HAMILTON) -> nodrift::quat::hamilton (glam's `*`)
-export function quatHamilton() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const aw = A[3];
-  const bx = A[4];
-  const by = A[5];
-  const bz = A[6];
-  const bw = A[7];
-  const x0 = fr(ax);
-  const y0 = fr(ay);
-  const z0 = fr(az);
-  const w0 = fr(aw);
-  const x1 = fr(bx);
-  const y1 = fr(by);
-  const z1 = fr(bz);
-  const w1 = fr(bw);
+export function quatHamilton(x0, y0, z0, w0, x1, y1, z1, w1) {
   if (!finite4(x0, y0, z0, w0) || !finite4(x1, y1, z1, w1)) return false;
   hamiltonF32(x0, y0, z0, w0, x1, y1, z1, w1, 0);
-  return finite4(K[0], K[1], K[2], K[3]);
+  return finite4(RS[0], RS[1], RS[2], RS[3]);
 }
 
-// twin: quat_pair(DOT) -> nodrift::quat::dot (K[0], f64)
-export function quatDot() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const aw = A[3];
-  const bx = A[4];
-  const by = A[5];
-  const bz = A[6];
-  const bw = A[7];
-  const x0 = fr(ax);
-  const y0 = fr(ay);
-  const z0 = fr(az);
-  const w0 = fr(aw);
-  const x1 = fr(bx);
-  const y1 = fr(by);
-  const z1 = fr(bz);
-  const w1 = fr(bw);
+// twin: quat_pair(DOT) -> nodrift::quat::dot (RS[0], f64)
+export function quatDot(x0, y0, z0, w0, x1, y1, z1, w1) {
   if (!finite4(x0, y0, z0, w0) || !finite4(x1, y1, z1, w1)) return false;
-  K[0] = x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1;
+  RS[0] = x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1;
   return true;
 }
 
-// twin: quat_pair(EQUALS) -> glam's `Quat::abs_diff_eq` (K[0]: 1 or 0)
-export function quatEquals() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const aw = A[3];
-  const bx = A[4];
-  const by = A[5];
-  const bz = A[6];
-  const bw = A[7];
-  const epsilon = A[8];
-  const e = fr(epsilon);
-  K[0] =
-    abs(fr(fr(ax) - fr(bx))) <= e && abs(fr(fr(ay) - fr(by))) <= e && abs(fr(fr(az) - fr(bz))) <= e &&
-    abs(fr(fr(aw) - fr(bw))) <= e ? 1 : 0;
+// twin: quat_pair(EQUALS) -> glam's `Quat::abs_diff_eq` (RS[0]: 1 or 0)
+export function quatEquals(ax, ay, az, aw, bx, by, bz, bw, e) {
+  RS[0] =
+    abs(fr(ax - bx)) <= e && abs(fr(ay - by)) <= e && abs(fr(az - bz)) <= e &&
+    abs(fr(aw - bw)) <= e ? 1 : 0;
   return true;
 }
 
@@ -290,54 +242,30 @@ function angleBetweenF64(ax, ay, az, aw, bx, by, bz, bw) {
   return 2.0 * atan2(sqrt(dx * dx + dy * dy + dz * dz), abs(dw));
 }
 
-// twin: quat_pair(ANGLE) -> nodrift::quat::angle_between (K[0], f32)
-export function quatAngleTo() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const aw = A[3];
-  const bx = A[4];
-  const by = A[5];
-  const bz = A[6];
-  const bw = A[7];
-  if (!unitF64(fr(ax), fr(ay), fr(az), fr(aw))) return false;
+// twin: quat_pair(ANGLE) -> nodrift::quat::angle_between (RS[0], f32)
+export function quatAngleTo(ax, ay, az, aw, bx, by, bz, bw) {
+  if (!unitF64(ax, ay, az, aw)) return false;
   const x0 = U[0];
   const y0 = U[1];
   const z0 = U[2];
   const w0 = U[3];
-  if (!unitF64(fr(bx), fr(by), fr(bz), fr(bw))) return false;
-  K[0] = fr(angleBetweenF64(x0, y0, z0, w0, U[0], U[1], U[2], U[3]));
+  if (!unitF64(bx, by, bz, bw)) return false;
+  RS[0] = fr(angleBetweenF64(x0, y0, z0, w0, U[0], U[1], U[2], U[3]));
   return true;
 }
 
 // twin: quat_conjugate -> nodrift::quat::conjugate (glam's f32 conjugate)
-export function quatConjugate() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  const a = fr(x);
-  const b = fr(y);
-  const c = fr(z);
-  const d = fr(w);
+export function quatConjugate(a, b, c, d) {
   if (!finite4(a, b, c, d)) return false;
-  K[0] = -a;
-  K[1] = -b;
-  K[2] = -c;
-  K[3] = d;
+  RS[0] = -a;
+  RS[1] = -b;
+  RS[2] = -c;
+  RS[3] = d;
   return true;
 }
 
 // twin: quat_inverse -> nodrift::quat::inverse
-export function quatInverse() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  const a = fr(x);
-  const b = fr(y);
-  const c = fr(z);
-  const d = fr(w);
+export function quatInverse(a, b, c, d) {
   if (!finite4(a, b, c, d)) return false;
   const n = a * a + b * b + c * c + d * d;
   if (n === 0 || !isFinite(n)) return false;
@@ -347,43 +275,31 @@ export function quatInverse() {
   const iz = fr(-c * r);
   const iw = fr(d * r);
   if (!finite4(ix, iy, iz, iw)) return false;
-  K[0] = ix;
-  K[1] = iy;
-  K[2] = iz;
-  K[3] = iw;
+  RS[0] = ix;
+  RS[1] = iy;
+  RS[2] = iz;
+  RS[3] = iw;
   return true;
 }
 
 // twin: quat_normalize -> nodrift::quat::normalize
-export function quatNormalize() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
-  K[0] = fr(U[0]);
-  K[1] = fr(U[1]);
-  K[2] = fr(U[2]);
-  K[3] = fr(U[3]);
+export function quatNormalize(x, y, z, w) {
+  if (!unitF64(x, y, z, w)) return false;
+  RS[0] = fr(U[0]);
+  RS[1] = fr(U[1]);
+  RS[2] = fr(U[2]);
+  RS[3] = fr(U[3]);
   return true;
 }
 
-// twin: quat_length -> nodrift::quat::length (K[0], f64)
-export function quatLength() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  const a = fr(x);
-  const b = fr(y);
-  const c = fr(z);
-  const d = fr(w);
+// twin: quat_length -> nodrift::quat::length (RS[0], f64)
+export function quatLength(a, b, c, d) {
   if (!finite4(a, b, c, d)) return false;
-  K[0] = sqrt(a * a + b * b + c * c + d * d);
+  RS[0] = sqrt(a * a + b * b + c * c + d * d);
   return true;
 }
 
-/** glam's `DQuat * DVec3` (`mul_vec3`) of any f64 quaternion, into `K[at..at + 3]` (f64). */
+/** glam's `DQuat * DVec3` (`mul_vec3`) of any f64 quaternion, into `RS[at..at + 3]` (f64). */
 function rotateF64(qx, qy, qz, qw, vx, vy, vz, at) {
   const b2 = qx * qx + qy * qy + qz * qz;
   const k1 = qw * qw - b2;
@@ -392,33 +308,23 @@ function rotateF64(qx, qy, qz, qw, vx, vy, vz, at) {
   const cx = qy * vz - vy * qz;
   const cy = qz * vx - vz * qx;
   const cz = qx * vy - vx * qy;
-  K[at] = vx * k1 + qx * d + cx * k3;
-  K[at + 1] = vy * k1 + qy * d + cy * k3;
-  K[at + 2] = vz * k1 + qz * d + cz * k3;
+  RS[at] = vx * k1 + qx * d + cx * k3;
+  RS[at + 1] = vy * k1 + qy * d + cy * k3;
+  RS[at + 2] = vz * k1 + qz * d + cz * k3;
 }
 
 // twin: quat_rotate_vec3 -> nodrift::quat::rotate_vec3
-export function quatRotateVec3() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  const vx = A[4];
-  const vy = A[5];
-  const vz = A[6];
-  const a = fr(vx);
-  const b = fr(vy);
-  const c = fr(vz);
+export function quatRotateVec3(x, y, z, w, a, b, c) {
   if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return false;
-  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  if (!unitF64(x, y, z, w)) return false;
   rotateF64(U[0], U[1], U[2], U[3], a, b, c, 0);
-  const rx = fr(K[0]);
-  const ry = fr(K[1]);
-  const rz = fr(K[2]);
+  const rx = fr(RS[0]);
+  const ry = fr(RS[1]);
+  const rz = fr(RS[2]);
   if (!isFinite(rx) || !isFinite(ry) || !isFinite(rz)) return false;
-  K[0] = rx;
-  K[1] = ry;
-  K[2] = rz;
+  RS[0] = rx;
+  RS[1] = ry;
+  RS[2] = rz;
   return true;
 }
 
@@ -437,66 +343,50 @@ function mat3F64(x, y, z, w, four) {
   const wy = w * y2;
   const wz = w * z2;
   const s = four ? 4 : 3;
-  K[0] = fr(1.0 - (yy + zz));
-  K[1] = fr(xy + wz);
-  K[2] = fr(xz - wy);
-  K[s] = fr(xy - wz);
-  K[s + 1] = fr(1.0 - (xx + zz));
-  K[s + 2] = fr(yz + wx);
-  K[2 * s] = fr(xz + wy);
-  K[2 * s + 1] = fr(yz - wx);
-  K[2 * s + 2] = fr(1.0 - (xx + yy));
+  RS[0] = fr(1.0 - (yy + zz));
+  RS[1] = fr(xy + wz);
+  RS[2] = fr(xz - wy);
+  RS[s] = fr(xy - wz);
+  RS[s + 1] = fr(1.0 - (xx + zz));
+  RS[s + 2] = fr(yz + wx);
+  RS[2 * s] = fr(xz + wy);
+  RS[2 * s + 1] = fr(yz - wx);
+  RS[2 * s + 2] = fr(1.0 - (xx + yy));
   if (four) {
-    K[3] = 0;
-    K[7] = 0;
-    K[11] = 0;
-    K[12] = 0;
-    K[13] = 0;
-    K[14] = 0;
-    K[15] = 1;
+    RS[3] = 0;
+    RS[7] = 0;
+    RS[11] = 0;
+    RS[12] = 0;
+    RS[13] = 0;
+    RS[14] = 0;
+    RS[15] = 1;
   }
 }
 
 // twin: quat_to_mat3 -> nodrift::quat::to_mat3
-export function quatToMat3() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+export function quatToMat3(x, y, z, w) {
+  if (!unitF64(x, y, z, w)) return false;
   mat3F64(U[0], U[1], U[2], U[3], false);
   return true;
 }
 
 // twin: quat_to_mat4 -> Mat4::from_mat3(nodrift::quat::to_mat3)
-export function quatToMat4() {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
-  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+export function quatToMat4(x, y, z, w) {
+  if (!unitF64(x, y, z, w)) return false;
   mat3F64(U[0], U[1], U[2], U[3], true);
   return true;
 }
 
 // twin: quat_from_axis_angle -> nodrift::quat::from_axis_angle
-export function quatFromAxisAngle() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const angle = A[3];
-  const a = fr(ax);
-  const b = fr(ay);
-  const c = fr(az);
-  const t = fr(angle);
+export function quatFromAxisAngle(a, b, c, t) {
   if (!isFinite(a) || !isFinite(b) || !isFinite(c) || !isFinite(t)) return false;
   const len = sqrt(a * a + b * b + c * c);
   if (len === 0) return false;
   if (!sinCos(t * 0.5)) return false;
-  K[0] = fr((a / len) * SC[0]);
-  K[1] = fr((b / len) * SC[0]);
-  K[2] = fr((c / len) * SC[0]);
-  K[3] = fr(SC[1]);
+  RS[0] = fr((a / len) * SC[0]);
+  RS[1] = fr((b / len) * SC[0]);
+  RS[2] = fr((c / len) * SC[0]);
+  RS[3] = fr(SC[1]);
   return true;
 }
 
@@ -527,15 +417,9 @@ function elementary(i, axis, angle) {
 }
 
 // twin: quat_from_euler -> nodrift::euler::try_from_euler
-export function quatFromEuler(order) {
-  const a = A[0];
-  const b = A[1];
-  const c = A[2];
+export function quatFromEuler(x, y, z, order) {
   const p = EULER_PERMUTATIONS[order];
   if (p === undefined) return false;
-  const x = fr(a);
-  const y = fr(b);
-  const z = fr(c);
   if (!isFinite(x) || !isFinite(y) || !isFinite(z)) return false;
   if (!elementary(0, p.axes[0], x) || !elementary(1, p.axes[1], y) || !elementary(2, p.axes[2], z)) return false;
   if (p.extrinsic) {
@@ -545,10 +429,10 @@ export function quatFromEuler(order) {
     mulF64(E[0], E[1], E[2], E[3], E[4], E[5], E[6], E[7]);
     mulF64(P[0], P[1], P[2], P[3], E[8], E[9], E[10], E[11]);
   }
-  K[0] = fr(P[0]);
-  K[1] = fr(P[1]);
-  K[2] = fr(P[2]);
-  K[3] = fr(P[3]);
+  RS[0] = fr(P[0]);
+  RS[1] = fr(P[1]);
+  RS[2] = fr(P[2]);
+  RS[3] = fr(P[3]);
   return true;
 }
 
@@ -560,14 +444,10 @@ function wrap(x) {
 }
 
 // twin: quat_to_euler -> nodrift::euler::to_euler
-export function quatToEuler(order) {
-  const x = A[0];
-  const y = A[1];
-  const z = A[2];
-  const w = A[3];
+export function quatToEuler(x, y, z, w, order) {
   const p = EULER_PERMUTATIONS[order];
   if (p === undefined) return false;
-  if (!unitF64(fr(x), fr(y), fr(z), fr(w))) return false;
+  if (!unitF64(x, y, z, w)) return false;
   // quat::canonical_f64: the hemisphere w >= 0; at w = 0 the first non-zero component > 0.
   let qx = U[0];
   let qy = U[1];
@@ -638,9 +518,9 @@ export function quatToEuler(order) {
     first = third;
     third = t;
   }
-  K[0] = fr(wrap(first));
-  K[1] = fr(middle);
-  K[2] = fr(wrap(third));
+  RS[0] = fr(wrap(first));
+  RS[1] = fr(middle);
+  RS[2] = fr(wrap(third));
   return true;
 }
 
@@ -688,25 +568,7 @@ function dot4f(ax, ay, az, aw, bx, by, bz, bw) {
 }
 
 // twin: quat_interp(SLERP) -> nodrift::interp::slerp
-export function quatSlerp() {
-  const ax0 = A[0];
-  const ay0 = A[1];
-  const az0 = A[2];
-  const aw0 = A[3];
-  const bx0 = A[4];
-  const by0 = A[5];
-  const bz0 = A[6];
-  const bw0 = A[7];
-  const t0 = A[8];
-  const ax = fr(ax0);
-  const ay = fr(ay0);
-  const az = fr(az0);
-  const aw = fr(aw0);
-  const bx = fr(bx0);
-  const by = fr(by0);
-  const bz = fr(bz0);
-  const bw = fr(bw0);
-  const t = fr(t0);
+export function quatSlerp(ax, ay, az, aw, bx, by, bz, bw, t) {
   // Weights::new: the series holds for t in [0, 1] (written so that NaN fails). Before init
   // the series is not read yet: the caller's wasm call then reports that.
   if (!(0 <= t && t <= 1) || SLERP_SERIES.u.length !== TERMS) return false;
@@ -745,32 +607,22 @@ export function quatSlerp() {
   // Normalized in f64.
   const len = sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
   if (!(isFinite(len) && len > 0.5)) return false;
-  K[0] = fr(qx / len);
-  K[1] = fr(qy / len);
-  K[2] = fr(qz / len);
-  K[3] = fr(qw / len);
+  RS[0] = fr(qx / len);
+  RS[1] = fr(qy / len);
+  RS[2] = fr(qz / len);
+  RS[3] = fr(qw / len);
   return true;
 }
 
 // twin: quat_interp(NLERP) -> nodrift::interp::nlerp
-export function quatNlerp() {
-  const ax = A[0];
-  const ay = A[1];
-  const az = A[2];
-  const aw = A[3];
-  const bx = A[4];
-  const by = A[5];
-  const bz = A[6];
-  const bw = A[7];
-  const t0 = A[8];
-  const t = fr(t0);
+export function quatNlerp(ax, ay, az, aw, bx, by, bz, bw, t) {
   if (!isFinite(t)) return false;
-  if (!unitF64(fr(ax), fr(ay), fr(az), fr(aw))) return false;
+  if (!unitF64(ax, ay, az, aw)) return false;
   const x0 = U[0];
   const y0 = U[1];
   const z0 = U[2];
   const w0 = U[3];
-  if (!unitF64(fr(bx), fr(by), fr(bz), fr(bw))) return false;
+  if (!unitF64(bx, by, bz, bw)) return false;
   let x1 = U[0];
   let y1 = U[1];
   let z1 = U[2];
@@ -788,10 +640,10 @@ export function quatNlerp() {
   const w = w0 * s + w1 * t;
   const len = sqrt(x * x + y * y + z * z + w * w);
   if (len === 0 || !isFinite(len)) return false;
-  K[0] = fr(x / len);
-  K[1] = fr(y / len);
-  K[2] = fr(z / len);
-  K[3] = fr(w / len);
+  RS[0] = fr(x / len);
+  RS[1] = fr(y / len);
+  RS[2] = fr(z / len);
+  RS[3] = fr(w / len);
   return true;
 }
 
@@ -800,26 +652,16 @@ export function quatNlerp() {
 
 // twin: trs_single(TO_MAT4) -> nodrift::trs::Trs::to_mat4 (glam's f32 from_scale_rotation_translation)
 export function trsToMat4() {
-  const tx = A[0];
-  const ty = A[1];
-  const tz = A[2];
-  const rx = A[3];
-  const ry = A[4];
-  const rz = A[5];
-  const rw = A[6];
-  const sx = A[7];
-  const sy = A[8];
-  const sz = A[9];
-  const x = fr(rx);
-  const y = fr(ry);
-  const z = fr(rz);
-  const w = fr(rw);
-  const ax = fr(sx);
-  const ay = fr(sy);
-  const az = fr(sz);
-  const px0 = fr(tx);
-  const py0 = fr(ty);
-  const pz0 = fr(tz);
+  const px0 = OP[0];
+  const py0 = OP[1];
+  const pz0 = OP[2];
+  const x = OP[3];
+  const y = OP[4];
+  const z = OP[5];
+  const w = OP[6];
+  const ax = OP[7];
+  const ay = OP[8];
+  const az = OP[9];
   if (!finite4(x, y, z, w) || !isFinite(ax) || !isFinite(ay) || !isFinite(az)) return false;
   if (!isFinite(px0) || !isFinite(py0) || !isFinite(pz0)) return false;
   const x2 = fr(x + x);
@@ -834,23 +676,23 @@ export function trsToMat4() {
   const wx = fr(w * x2);
   const wy = fr(w * y2);
   const wz = fr(w * z2);
-  K[0] = fr(fr(1 - fr(yy + zz)) * ax);
-  K[1] = fr(fr(xy + wz) * ax);
-  K[2] = fr(fr(xz - wy) * ax);
-  K[3] = 0 * ax;
-  K[4] = fr(fr(xy - wz) * ay);
-  K[5] = fr(fr(1 - fr(xx + zz)) * ay);
-  K[6] = fr(fr(yz + wx) * ay);
-  K[7] = 0 * ay;
-  K[8] = fr(fr(xz + wy) * az);
-  K[9] = fr(fr(yz - wx) * az);
-  K[10] = fr(fr(1 - fr(xx + yy)) * az);
-  K[11] = 0 * az;
-  K[12] = px0;
-  K[13] = py0;
-  K[14] = pz0;
-  K[15] = 1;
-  for (let i = 0; i < 11; i++) if (!isFinite(K[i])) return false;
+  RS[0] = fr(fr(1 - fr(yy + zz)) * ax);
+  RS[1] = fr(fr(xy + wz) * ax);
+  RS[2] = fr(fr(xz - wy) * ax);
+  RS[3] = 0 * ax;
+  RS[4] = fr(fr(xy - wz) * ay);
+  RS[5] = fr(fr(1 - fr(xx + zz)) * ay);
+  RS[6] = fr(fr(yz + wx) * ay);
+  RS[7] = 0 * ay;
+  RS[8] = fr(fr(xz + wy) * az);
+  RS[9] = fr(fr(yz - wx) * az);
+  RS[10] = fr(fr(1 - fr(xx + yy)) * az);
+  RS[11] = 0 * az;
+  RS[12] = px0;
+  RS[13] = py0;
+  RS[14] = pz0;
+  RS[15] = 1;
+  for (let i = 0; i < 11; i++) if (!isFinite(RS[i])) return false;
   return true;
 }
 
@@ -859,52 +701,39 @@ function finite10(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
   return isFinite(tx) && isFinite(ty) && isFinite(tz) && finite4(rx, ry, rz, rw) && isFinite(sx) && isFinite(sy) && isFinite(sz);
 }
 
-/** `Trs::transform_point` (`point`) or `transform_vector` of f32 inputs, rounded, into K[0..3]. */
+/** `Trs::transform_point` (`point`) or `transform_vector` of f32 inputs, rounded, into RS[0..3]. */
 function transformF32(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz, vx, vy, vz, point) {
   rotateF64(rx, ry, rz, rw, sx * vx, sy * vy, sz * vz, 0);
   if (point) {
-    K[0] = fr(K[0] + tx);
-    K[1] = fr(K[1] + ty);
-    K[2] = fr(K[2] + tz);
+    RS[0] = fr(RS[0] + tx);
+    RS[1] = fr(RS[1] + ty);
+    RS[2] = fr(RS[2] + tz);
   } else {
-    K[0] = fr(K[0]);
-    K[1] = fr(K[1]);
-    K[2] = fr(K[2]);
+    RS[0] = fr(RS[0]);
+    RS[1] = fr(RS[1]);
+    RS[2] = fr(RS[2]);
   }
 }
 
 // twin: trs_transform -> nodrift::trs::Trs::transform_point (point 1) / transform_vector (0)
 export function trsTransform(point) {
-  const tx = A[0];
-  const ty = A[1];
-  const tz = A[2];
-  const rx = A[3];
-  const ry = A[4];
-  const rz = A[5];
-  const rw = A[6];
-  const sx = A[7];
-  const sy = A[8];
-  const sz = A[9];
-  const vx = A[10];
-  const vy = A[11];
-  const vz = A[12];
-  const a = fr(tx);
-  const b = fr(ty);
-  const c = fr(tz);
-  const x = fr(rx);
-  const y = fr(ry);
-  const z = fr(rz);
-  const w = fr(rw);
-  const s0 = fr(sx);
-  const s1 = fr(sy);
-  const s2 = fr(sz);
+  const a = OP[0];
+  const b = OP[1];
+  const c = OP[2];
+  const x = OP[3];
+  const y = OP[4];
+  const z = OP[5];
+  const w = OP[6];
+  const s0 = OP[7];
+  const s1 = OP[8];
+  const s2 = OP[9];
+  const v0 = OP[10];
+  const v1 = OP[11];
+  const v2 = OP[12];
   if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
-  const v0 = fr(vx);
-  const v1 = fr(vy);
-  const v2 = fr(vz);
   if (!isFinite(v0) || !isFinite(v1) || !isFinite(v2)) return false;
   transformF32(a, b, c, x, y, z, w, s0, s1, s2, v0, v1, v2, point === 1);
-  return isFinite(K[0]) && isFinite(K[1]) && isFinite(K[2]);
+  return isFinite(RS[0]) && isFinite(RS[1]) && isFinite(RS[2]);
 }
 
 /** `trs::is_identity` */
@@ -912,34 +741,24 @@ function isIdentity(x, y, z, w) {
   return x === 0 && y === 0 && z === 0 && abs(w) === 1;
 }
 
-/** Whether K[0..10] (a transform just written) is finite: `trs::fits`. */
+/** Whether RS[0..10] (a transform just written) is finite: `trs::fits`. */
 function fits10() {
-  for (let i = 0; i < 10; i++) if (!isFinite(K[i])) return false;
+  for (let i = 0; i < 10; i++) if (!isFinite(RS[i])) return false;
   return true;
 }
 
 // twin: trs_single(INVERSE) -> nodrift::trs::Trs::inverse (closed forms; decomposition in wasm)
 export function trsInverse() {
-  const tx = A[0];
-  const ty = A[1];
-  const tz = A[2];
-  const rx = A[3];
-  const ry = A[4];
-  const rz = A[5];
-  const rw = A[6];
-  const sx = A[7];
-  const sy = A[8];
-  const sz = A[9];
-  const a = fr(tx);
-  const b = fr(ty);
-  const c = fr(tz);
-  const x = fr(rx);
-  const y = fr(ry);
-  const z = fr(rz);
-  const w = fr(rw);
-  const s0 = fr(sx);
-  const s1 = fr(sy);
-  const s2 = fr(sz);
+  const a = OP[0];
+  const b = OP[1];
+  const c = OP[2];
+  const x = OP[3];
+  const y = OP[4];
+  const z = OP[5];
+  const w = OP[6];
+  const s0 = OP[7];
+  const s1 = OP[8];
+  const s2 = OP[9];
   if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
   if (s0 === 0 || s1 === 0 || s2 === 0) return false;
   if (s0 === s1 && s1 === s2) {
@@ -950,32 +769,32 @@ export function trsInverse() {
     rotateF64(cx, cy, cz, w, a, b, c, 0);
     const k = 1.0 / s0;
     const inv = fr(1 / s0);
-    K[0] = fr(-K[0] * k);
-    K[1] = fr(-K[1] * k);
-    K[2] = fr(-K[2] * k);
-    K[3] = cx;
-    K[4] = cy;
-    K[5] = cz;
-    K[6] = w;
-    K[7] = inv;
-    K[8] = inv;
-    K[9] = inv;
+    RS[0] = fr(-RS[0] * k);
+    RS[1] = fr(-RS[1] * k);
+    RS[2] = fr(-RS[2] * k);
+    RS[3] = cx;
+    RS[4] = cy;
+    RS[5] = cz;
+    RS[6] = w;
+    RS[7] = inv;
+    RS[8] = inv;
+    RS[9] = inv;
     return fits10();
   }
   if (isIdentity(x, y, z, w)) {
     const i0 = fr(1 / s0);
     const i1 = fr(1 / s1);
     const i2 = fr(1 / s2);
-    K[0] = fr(-a * i0);
-    K[1] = fr(-b * i1);
-    K[2] = fr(-c * i2);
-    K[3] = 0;
-    K[4] = 0;
-    K[5] = 0;
-    K[6] = 1;
-    K[7] = i0;
-    K[8] = i1;
-    K[9] = i2;
+    RS[0] = fr(-a * i0);
+    RS[1] = fr(-b * i1);
+    RS[2] = fr(-c * i2);
+    RS[3] = 0;
+    RS[4] = 0;
+    RS[5] = 0;
+    RS[6] = 1;
+    RS[7] = i0;
+    RS[8] = i1;
+    RS[9] = i2;
     return fits10();
   }
   return false;
@@ -983,129 +802,78 @@ export function trsInverse() {
 
 // twin: trs_pair(MUL) -> nodrift::trs::Trs::try_mul (closed forms; decomposition in wasm)
 export function trsMul() {
-  const atx = A[0];
-  const aty = A[1];
-  const atz = A[2];
-  const arx = A[3];
-  const ary = A[4];
-  const arz = A[5];
-  const arw = A[6];
-  const asx = A[7];
-  const asy = A[8];
-  const asz = A[9];
-  const btx = A[10];
-  const bty = A[11];
-  const btz = A[12];
-  const brx = A[13];
-  const bry = A[14];
-  const brz = A[15];
-  const brw = A[16];
-  const bsx = A[17];
-  const bsy = A[18];
-  const bsz = A[19];
-  const a0 = fr(atx);
-  const a1 = fr(aty);
-  const a2 = fr(atz);
-  const ax = fr(arx);
-  const ay = fr(ary);
-  const az = fr(arz);
-  const aw = fr(arw);
-  const as0 = fr(asx);
-  const as1 = fr(asy);
-  const as2 = fr(asz);
-  const b0 = fr(btx);
-  const b1 = fr(bty);
-  const b2 = fr(btz);
-  const bx = fr(brx);
-  const by = fr(bry);
-  const bz = fr(brz);
-  const bw = fr(brw);
-  const bs0 = fr(bsx);
-  const bs1 = fr(bsy);
-  const bs2 = fr(bsz);
+  const a0 = OP[0];
+  const a1 = OP[1];
+  const a2 = OP[2];
+  const ax = OP[3];
+  const ay = OP[4];
+  const az = OP[5];
+  const aw = OP[6];
+  const as0 = OP[7];
+  const as1 = OP[8];
+  const as2 = OP[9];
+  const b0 = OP[10];
+  const b1 = OP[11];
+  const b2 = OP[12];
+  const bx = OP[13];
+  const by = OP[14];
+  const bz = OP[15];
+  const bw = OP[16];
+  const bs0 = OP[17];
+  const bs1 = OP[18];
+  const bs2 = OP[19];
   if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
   if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
   if (!((as0 === as1 && as1 === as2) || isIdentity(bx, by, bz, bw))) return false;
   transformF32(a0, a1, a2, ax, ay, az, aw, as0, as1, as2, b0, b1, b2, true);
   hamiltonF32(ax, ay, az, aw, bx, by, bz, bw, 3);
-  K[7] = fr(as0 * bs0);
-  K[8] = fr(as1 * bs1);
-  K[9] = fr(as2 * bs2);
+  RS[7] = fr(as0 * bs0);
+  RS[8] = fr(as1 * bs1);
+  RS[9] = fr(as2 * bs2);
   return fits10();
 }
 
 // twin: trs_pair(LERP) -> nodrift::trs::Trs::lerp
 export function trsLerp() {
-  const atx = A[0];
-  const aty = A[1];
-  const atz = A[2];
-  const arx = A[3];
-  const ary = A[4];
-  const arz = A[5];
-  const arw = A[6];
-  const asx = A[7];
-  const asy = A[8];
-  const asz = A[9];
-  const btx = A[10];
-  const bty = A[11];
-  const btz = A[12];
-  const brx = A[13];
-  const bry = A[14];
-  const brz = A[15];
-  const brw = A[16];
-  const bsx = A[17];
-  const bsy = A[18];
-  const bsz = A[19];
-  const t0 = A[20];
-  const a0 = fr(atx);
-  const a1 = fr(aty);
-  const a2 = fr(atz);
-  const ax = fr(arx);
-  const ay = fr(ary);
-  const az = fr(arz);
-  const aw = fr(arw);
-  const as0 = fr(asx);
-  const as1 = fr(asy);
-  const as2 = fr(asz);
-  const b0 = fr(btx);
-  const b1 = fr(bty);
-  const b2 = fr(btz);
-  const bx = fr(brx);
-  const by = fr(bry);
-  const bz = fr(brz);
-  const bw = fr(brw);
-  const bs0 = fr(bsx);
-  const bs1 = fr(bsy);
-  const bs2 = fr(bsz);
-  const t = fr(t0);
+  const a0 = OP[0];
+  const a1 = OP[1];
+  const a2 = OP[2];
+  const ax = OP[3];
+  const ay = OP[4];
+  const az = OP[5];
+  const aw = OP[6];
+  const as0 = OP[7];
+  const as1 = OP[8];
+  const as2 = OP[9];
+  const b0 = OP[10];
+  const b1 = OP[11];
+  const b2 = OP[12];
+  const bx = OP[13];
+  const by = OP[14];
+  const bz = OP[15];
+  const bw = OP[16];
+  const bs0 = OP[17];
+  const bs1 = OP[18];
+  const bs2 = OP[19];
+  const t = OP[20];
   if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
   if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
-  // The slerp of the rotations, its operands staged in A (the transforms' are read already).
-  A[0] = ax;
-  A[1] = ay;
-  A[2] = az;
-  A[3] = aw;
-  A[4] = bx;
-  A[5] = by;
-  A[6] = bz;
-  A[7] = bw;
-  A[8] = t;
-  if (!quatSlerp()) return false;
-  const qx = K[0];
-  const qy = K[1];
-  const qz = K[2];
-  const qw = K[3];
+  if (!quatSlerp(ax, ay, az, aw, bx, by, bz, bw, t)) return false;
+  const qx = RS[0];
+  const qy = RS[1];
+  const qz = RS[2];
+  const qw = RS[3];
   // glam's f32 `Vec3::lerp`: `a * (1 - t) + b * t`.
   const s = fr(1 - t);
-  K[0] = fr(fr(a0 * s) + fr(b0 * t));
-  K[1] = fr(fr(a1 * s) + fr(b1 * t));
-  K[2] = fr(fr(a2 * s) + fr(b2 * t));
-  K[3] = qx;
-  K[4] = qy;
-  K[5] = qz;
-  K[6] = qw;
-  K[7] = fr(fr(as0 * s) + fr(bs0 * t));
-  K[8] = fr(fr(as1 * s) + fr(bs1 * t));
-  K[9] = fr(fr(as2 * s) + fr(bs2 * t));
+  RS[0] = fr(fr(a0 * s) + fr(b0 * t));
+  RS[1] = fr(fr(a1 * s) + fr(b1 * t));
+  RS[2] = fr(fr(a2 * s) + fr(b2 * t));
+  RS[3] = qx;
+  RS[4] = qy;
+  RS[5] = qz;
+  RS[6] = qw;
+  RS[7] = fr(fr(as0 * s) + fr(bs0 * t));
+  RS[8] = fr(fr(as1 * s) + fr(bs1 * t));
+  RS[9] = fr(fr(as2 * s) + fr(bs2 * t));
   return fits10();
 }

@@ -4,6 +4,13 @@ import { num, numbers, result, writeInto } from "./args.js";
 import { putMatrix, Q, readQ, readV, V } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var QA = Q;
+var VA = V;
+
+
 /** Runs `f` on the matrix `m` (read first, 16 numbers) and writes the result back into `m`. */
 function inPlace(F, m, f) {
   putMatrix(F, "m", m, 16);
@@ -15,7 +22,7 @@ function inPlace(F, m, f) {
 /** Reads the rotation argument and returns its four numbers. */
 function rotation(F, q) {
   readQ(F, "rotation", q);
-  return [Q[0], Q[1], Q[2], Q[3]];
+  return [QA[0], QA[1], QA[2], QA[3]];
 }
 
 /**
@@ -33,7 +40,7 @@ export function setRotationAndScale(m, q, a, b, c) {
   const F = "setRotationAndScale";
   const [x, y, z, w] = rotation(F, q);
   readV(F, "scale", a, b, c);
-  const s = [V[0], V[1], V[2]];
+  const s = [VA[0], VA[1], VA[2]];
   return inPlace(F, m, () => raw.matrix_set_rotation_and_scale(x, y, z, w, s[0], s[1], s[2]));
 }
 

@@ -4,18 +4,33 @@
 import * as raw from "./nodrift_bg.js";
 import { F32, finite, finite32, num, numbers, numbersInto, object, result, typeError, typedArrayTag, writeInto } from "./args.js";
 import {
-  A, K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
+  K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
   quatLength, quatMul, quatNlerp, quatNormalize, quatRotateVec3, quatSlerp, quatToEuler, quatToMat3, quatToMat4,
 } from "./kernels.js";
 import { clip, fail, I, O, order } from "./wasm.js";
 
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var RS = K;
+
+
 const fround = Math.fround;
+// (A `var`, as QA below: the hot methods call it many times, and a `const` read costs a hole check.)
+var fr = Math.fround;
 
 // The components of the last quaternion read by `readQ` and vector read by `readV`: in
 // typed arrays, so that reading allocates nothing (a double in a module-level `let` is boxed
 // on every store). Callers copy them to locals before reading the next.
 export const Q = new Float64Array(4);
 export const V = new Float64Array(3);
+
+
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var QA = Q;
+var VA = V;
 
 // What `raw.quat_pair` computes (see crates/nodrift-wasm/src/quat.rs).
 const MUL = 0;
@@ -39,10 +54,10 @@ export function readQ(func, name, q) {
   if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") {
     throw typeError(func, name, "a Quat (an object with numbers x, y, z, w)", q);
   }
-  Q[0] = x;
-  Q[1] = y;
-  Q[2] = z;
-  Q[3] = w;
+  QA[0] = x;
+  QA[1] = y;
+  QA[2] = z;
+  QA[3] = w;
 }
 
 /** Throws the error for components that are not all finite numbers. */
@@ -62,17 +77,17 @@ function f32s(x, y, z, w) {
 }
 
 /**
- * `setQ` of the kernel's results `K[0..4]`: read here, not passed (doubles passed to a call V8
+ * `setQ` of the kernel's results `RS[0..4]`: read here, not passed (doubles passed to a call V8
  * does not inline are boxed, an allocation each).
  */
 function setK(func, out) {
   if (out === null || typeof out !== "object" || Array.isArray(out) || typedArrayTag(out) !== undefined) {
-    return setQ(func, out, K[0], K[1], K[2], K[3]);
+    return setQ(func, out, RS[0], RS[1], RS[2], RS[3]);
   }
-  const x = K[0];
-  const y = K[1];
-  const z = K[2];
-  const w = K[3];
+  const x = RS[0];
+  const y = RS[1];
+  const z = RS[2];
+  const w = RS[3];
   try {
     out.x = x;
     out.y = y;
@@ -84,12 +99,77 @@ function setK(func, out) {
   return out;
 }
 
-/** Writes four operands of a kernel into `A[0..4]` (see kernels.js: kernels take no number arguments). */
-function stage4(x, y, z, w) {
-  A[0] = x;
-  A[1] = y;
-  A[2] = z;
-  A[3] = w;
+/**
+ * The operands of the value operation in progress, as the core takes them: `this` in P[0..4],
+ * the other quaternion (or a vector) in P[4..8], a parameter in P[8]. A Float32Array, so a
+ * store rounds exactly as the wasm boundary rounds an `f32` argument, and the kernels (which
+ * take f32 operands) and their wasm twins get the same numbers. A `var`: see QA above.
+ */
+var P = new Float32Array(9);
+
+/** Reads `self` (checked: an object with numbers x y z w) into P[0..4]. */
+function read1(F, self) {
+  if (self === null || typeof self !== "object") notQuat(F, "this", self);
+  const x = self.x;
+  const y = self.y;
+  const z = self.z;
+  const w = self.w;
+  if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat(F, "this", self);
+  P[0] = x;
+  P[1] = y;
+  P[2] = z;
+  P[3] = w;
+}
+
+/** Reads `self` into P[0..4] and `r` (named `name`) into P[4..8], every field before any store. */
+function read2(F, self, r, name) {
+  if (self === null || typeof self !== "object") notQuat(F, "this", self);
+  const ax = self.x;
+  const ay = self.y;
+  const az = self.z;
+  const aw = self.w;
+  if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", self);
+  if (r === null || typeof r !== "object") notQuat(F, name, r);
+  const bx = r.x;
+  const by = r.y;
+  const bz = r.z;
+  const bw = r.w;
+  if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, name, r);
+  P[0] = ax;
+  P[1] = ay;
+  P[2] = az;
+  P[3] = aw;
+  P[4] = bx;
+  P[5] = by;
+  P[6] = bz;
+  P[7] = bw;
+}
+
+/** The wasm twin `raw.quat_interp(kind)` of P[0..9]. */
+function interpTwin(F, kind) {
+  twin(F, (O(), raw.quat_interp(kind, P[0], P[1], P[2], P[3], P[4], P[5], P[6], P[7], P[8])), 4);
+}
+
+/** The wasm twin `f` of P[0..4] (a one-quaternion raw export), `n` results. */
+function unaryTwin(F, f, n) {
+  twin(F, (O(), f(P[0], P[1], P[2], P[3])), n);
+}
+
+/** A new Quat of `K[0..4]`, or `K[0..4]` written into `out`. */
+function giveK(F, out) {
+  return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
+}
+
+/** `K[0..3]` as a new Float32Array(3), or written into `out`. */
+function give3(F, out) {
+  if (out === undefined) {
+    const v = new F32(3);
+    v[0] = RS[0];
+    v[1] = RS[1];
+    v[2] = RS[2];
+    return v;
+  }
+  return result(F, out, RS, 3);
 }
 
 /**
@@ -100,7 +180,7 @@ function stage4(x, y, z, w) {
 export function twin(F, status, n) {
   if (status !== 0) throw fail(F);
   const o = O();
-  for (let i = 0; i < n; i++) K[i] = o[i];
+  for (let i = 0; i < n; i++) RS[i] = o[i];
 }
 
 /** The result area's first four numbers as `out` (a new Quat when it is undefined). */
@@ -140,9 +220,9 @@ export function readV(func, name, a, b, c) {
     // (The names in messages are made only on failure: a template per call allocates.)
     if (typeof b !== "number") num(func, `${name}[1]`, b);
     if (typeof c !== "number") num(func, `${name}[2]`, c);
-    V[0] = a;
-    V[1] = b;
-    V[2] = c;
+    VA[0] = a;
+    VA[1] = b;
+    VA[2] = c;
     return 3;
   }
   numbersInto(func, name, a, 3, V, 0);
@@ -226,12 +306,11 @@ export class Quat {
     const used = readV(F, "axis", a, b, c);
     const angle = num(F, "angle", used === 3 ? d : b);
     const out = used === 3 ? e : c;
-    const x = V[0];
-    const y = V[1];
-    const z = V[2];
-    stage4(x, y, z, angle);
-    if (!quatFromAxisAngle()) twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK(F, out);
+    const x = VA[0];
+    const y = VA[1];
+    const z = VA[2];
+    if (!quatFromAxisAngle(fr(x), fr(y), fr(z), fr(angle))) twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 
   /** The rotation of positional Euler angles `a, b, c` (radians) in `order` (default `"XYZ"`). */
@@ -242,11 +321,8 @@ export class Quat {
       num("Quat.fromEuler", "b", b);
       num("Quat.fromEuler", "c", c);
     }
-    A[0] = a;
-    A[1] = b;
-    A[2] = c;
-    if (!quatFromEuler(k)) twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK("Quat.fromEuler", out);
+    if (!quatFromEuler(fr(a), fr(b), fr(c), k)) twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK("Quat.fromEuler", out);
   }
 
   /** The rotation of a column-major 3x3 matrix (9 numbers). */
@@ -274,7 +350,7 @@ export class Quat {
     const F = "Quat.squad";
     const keys = [q0, q1, q2, q3].map((q, i) => {
       readQ(F, `q${i}`, q);
-      return [Q[0], Q[1], Q[2], Q[3]];
+      return [QA[0], QA[1], QA[2], QA[3]];
     });
     num(F, "t", t);
     const io = I();
@@ -289,7 +365,7 @@ export class Quat {
     const F = "Quat.squadTangent";
     const keys = [prev, cur, next].map((q, i) => {
       readQ(F, ["prev", "cur", "next"][i], q);
-      return [Q[0], Q[1], Q[2], Q[3]];
+      return [QA[0], QA[1], QA[2], QA[3]];
     });
     const io = I();
     for (let i = 0; i < 3; i++) for (let j = 0; j < 4; j++) io[4 * i + j] = keys[i][j];
@@ -309,15 +385,15 @@ export class Quat {
   copy(q) {
     readQ("Quat.copy", "this", this);
     readQ("Quat.copy", "q", q);
-    if (!f32s(Q[0], Q[1], Q[2], Q[3])) badComponents("Quat.copy", Q[0], Q[1], Q[2], Q[3]);
-    return setQ("Quat.copy", this, fround(Q[0]), fround(Q[1]), fround(Q[2]), fround(Q[3]));
+    if (!f32s(QA[0], QA[1], QA[2], QA[3])) badComponents("Quat.copy", QA[0], QA[1], QA[2], QA[3]);
+    return setQ("Quat.copy", this, fround(QA[0]), fround(QA[1]), fround(QA[2]), fround(QA[3]));
   }
 
   /** A copy. */
   clone() {
     readQ("Quat.clone", "this", this);
-    if (!f32s(Q[0], Q[1], Q[2], Q[3])) badComponents("Quat.clone", Q[0], Q[1], Q[2], Q[3]);
-    return new Quat(Q[0], Q[1], Q[2], Q[3]);
+    if (!f32s(QA[0], QA[1], QA[2], QA[3])) badComponents("Quat.clone", QA[0], QA[1], QA[2], QA[3]);
+    return new Quat(QA[0], QA[1], QA[2], QA[3]);
   }
 
   /**
@@ -325,131 +401,208 @@ export class Quat {
    * chains of products do not drift (10^6 of them keep `| |q| - 1 |` below 1e-7).
    */
   mul(r, out) {
-    if (this == null) notQuat("Quat.mul", "this", this);
+    const F = "Quat.mul";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
     const ax = this.x;
     const ay = this.y;
     const az = this.z;
     const aw = this.w;
-    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat("Quat.mul", "this", this);
-    if (r === null || typeof r !== "object") notQuat("Quat.mul", "r", r);
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (r === null || typeof r !== "object") notQuat(F, "r", r);
     const bx = r.x;
     const by = r.y;
     const bz = r.z;
     const bw = r.w;
-    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat("Quat.mul", "r", r);
-    stage4(ax, ay, az, aw);
-    A[4] = bx;
-    A[5] = by;
-    A[6] = bz;
-    A[7] = bw;
-    if (!quatMul()) twin("Quat.mul", (O(), raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0)), 4);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK("Quat.mul", out);
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "r", r);
+    if (!quatMul(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw))) twin(F, (O(), raw.quat_pair(MUL, ax, ay, az, aw, bx, by, bz, bw, 0)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
   /** The exact Hamilton product `this * r` of any two quaternions (not renormalized). */
   hamilton(r, out = undefined) {
-    pair(this, "Quat.hamilton", HAMILTON, quatHamilton, r, "r", 0);
-    return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK("Quat.hamilton", out);
+    const F = "Quat.hamilton";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (r === null || typeof r !== "object") notQuat(F, "r", r);
+    const bx = r.x;
+    const by = r.y;
+    const bz = r.z;
+    const bw = r.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "r", r);
+    if (!quatHamilton(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw))) twin(F, (O(), raw.quat_pair(HAMILTON, ax, ay, az, aw, bx, by, bz, bw, 0)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
   /** The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion. */
   conjugate(out = undefined) {
-    return unary(this, "Quat.conjugate", quatConjugate, raw.quat_conjugate, out);
+    const F = "Quat.conjugate";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatConjugate(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_conjugate(ax, ay, az, aw)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
   /** The inverse `conjugate / |q|^2`. */
   inverse(out = undefined) {
-    return unary(this, "Quat.inverse", quatInverse, raw.quat_inverse, out);
+    const F = "Quat.inverse";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatInverse(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_inverse(ax, ay, az, aw)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
   /** `this / |this|` (in f64). */
   normalize(out = undefined) {
-    return unary(this, "Quat.normalize", quatNormalize, raw.quat_normalize, out);
+    const F = "Quat.normalize";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatNormalize(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_normalize(ax, ay, az, aw)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
   /** The quaternion logarithm. */
   log(out = undefined) {
-    return unary(this, "Quat.log", null, raw.quat_log, out);
+    read1("Quat.log", this);
+    unaryTwin("Quat.log", raw.quat_log, 4);
+    return giveK("Quat.log", out);
   }
 
   /** The quaternion exponential. */
   exp(out = undefined) {
-    return unary(this, "Quat.exp", null, raw.quat_exp, out);
+    read1("Quat.exp", this);
+    unaryTwin("Quat.exp", raw.quat_exp, 4);
+    return giveK("Quat.exp", out);
   }
 
 
   /** The length `|q|`, in f64 (finite for every finite quaternion). */
   length() {
     const F = "Quat.length";
-    readQ(F, "this", this);
-    stage4(Q[0], Q[1], Q[2], Q[3]);
-    if (!quatLength()) twin(F, (O(), raw.quat_length(Q[0], Q[1], Q[2], Q[3])), 1);
-    return K[0];
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatLength(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_length(ax, ay, az, aw)), 1);
+    return RS[0];
   }
+
 
   /** The 4D dot product with `r`, in f64. */
   dot(r) {
-    pair(this, "Quat.dot", DOT, quatDot, r, "r", 0);
-    return K[0];
+    const F = "Quat.dot";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (r === null || typeof r !== "object") notQuat(F, "r", r);
+    const bx = r.x;
+    const by = r.y;
+    const bz = r.z;
+    const bw = r.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "r", r);
+    if (!quatDot(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw))) twin(F, (O(), raw.quat_pair(DOT, ax, ay, az, aw, bx, by, bz, bw, 0)), 1);
+    return RS[0];
   }
+
 
   /** Whether every component is within `epsilon` (default 1e-6, finite and >= 0) of `r`'s. */
   equals(r, epsilon = 1e-6) {
     const F = "Quat.equals";
     if (finite(F, "epsilon", epsilon) < 0) throw new RangeError(`${F}: \`epsilon\` must be >= 0, got ${epsilon}`);
-    pair(this, F, EQUALS, quatEquals, r, "r", epsilon);
-    return K[0] === 1;
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (r === null || typeof r !== "object") notQuat(F, "r", r);
+    const bx = r.x;
+    const by = r.y;
+    const bz = r.z;
+    const bw = r.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "r", r);
+    quatEquals(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw), fr(epsilon));
+    return RS[0] === 1;
   }
+
 
   /** The angle in radians, in `[0, pi]`, of the rotation from `this` to `b`; exact for tiny angles. */
   angleTo(b) {
-    pair(this, "Quat.angleTo", ANGLE, quatAngleTo, b, "b", 0);
-    return K[0];
+    const F = "Quat.angleTo";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (b === null || typeof b !== "object") notQuat(F, "b", b);
+    const bx = b.x;
+    const by = b.y;
+    const bz = b.z;
+    const bw = b.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
+    if (!quatAngleTo(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw))) twin(F, (O(), raw.quat_pair(ANGLE, ax, ay, az, aw, bx, by, bz, bw, 0)), 1);
+    return RS[0];
   }
+
 
   /** Rotates the vector (`x, y, z` or `[x, y, z]`): `q v q^-1`, as a new Float32Array(3) or into `out`. */
   rotateVec3(a, b, c, d) {
     const F = "Quat.rotateVec3";
     const used = readV(F, "v", a, b, c);
     const out = used === 3 ? d : b;
-    const x = V[0];
-    const y = V[1];
-    const z = V[2];
-    readQ(F, "this", this);
-    stage4(Q[0], Q[1], Q[2], Q[3]);
-    A[4] = x;
-    A[5] = y;
-    A[6] = z;
-    if (!quatRotateVec3()) twin(F, (O(), raw.quat_rotate_vec3(Q[0], Q[1], Q[2], Q[3], x, y, z)), 3);
-    if (out === undefined) {
-      const v = new F32(3);
-      v[0] = K[0];
-      v[1] = K[1];
-      v[2] = K[2];
-      return v;
+    const x = VA[0];
+    const y = VA[1];
+    const z = VA[2];
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatRotateVec3(fr(ax), fr(ay), fr(az), fr(aw), fr(x), fr(y), fr(z))) {
+      twin(F, (O(), raw.quat_rotate_vec3(ax, ay, az, aw, x, y, z)), 3);
     }
-    return result(F, out, K, 3);
+    return give3(F, out);
   }
 
   /** The positional Euler angles `[a, b, c]` in `order` (default `"XYZ"`), as a Float32Array(3) or into `out`. */
   toEuler(ord = "XYZ", out = undefined) {
     const k = order("Quat.toEuler", ord);
-    if (this == null) notQuat("Quat.toEuler", "this", this);
-    const x = this.x;
-    const y = this.y;
-    const z = this.z;
-    const w = this.w;
-    if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat("Quat.toEuler", "this", this);
-    stage4(x, y, z, w);
-    if (!quatToEuler(k)) twin("Quat.toEuler", (O(), raw.quat_to_euler(x, y, z, w, k)), 3);
-    if (out === undefined) {
-      const e = new F32(3);
-      e[0] = K[0];
-      e[1] = K[1];
-      e[2] = K[2];
-      return e;
-    }
-    return result("Quat.toEuler", out, K, 3);
+    const F = "Quat.toEuler";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatToEuler(fr(ax), fr(ay), fr(az), fr(aw), k)) twin(F, (O(), raw.quat_to_euler(ax, ay, az, aw, k)), 3);
+    return give3(F, out);
   }
 
   /** Whether this rotation is at gimbal lock in `order` (middle angle within 1e-3 rad of singular). */
@@ -458,7 +611,7 @@ export class Quat {
     const k = order(F, ord);
     readQ(F, "this", this);
     O();
-    const r = raw.quat_is_gimbal_locked(Q[0], Q[1], Q[2], Q[3], k);
+    const r = raw.quat_is_gimbal_locked(QA[0], QA[1], QA[2], QA[3], k);
     if (r > 1) throw fail(F);
     return r === 1;
   }
@@ -469,25 +622,33 @@ export class Quat {
     const k = order(F, ord);
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_gimbal_lock_distance(Q[0], Q[1], Q[2], Q[3], k) !== 0) throw fail(F);
+    if (raw.quat_gimbal_lock_distance(QA[0], QA[1], QA[2], QA[3], k) !== 0) throw fail(F);
     return o[0];
   }
 
   /** The rotation matrix, column-major, as a new Float32Array(9) or into `out`. */
   toMat3(out = undefined) {
     const F = "Quat.toMat3";
-    readQ(F, "this", this);
-    stage4(Q[0], Q[1], Q[2], Q[3]);
-    if (!quatToMat3()) twin(F, (O(), raw.quat_to_mat3(Q[0], Q[1], Q[2], Q[3])), 9);
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatToMat3(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_to_mat3(ax, ay, az, aw)), 9);
     return result(F, out, K, 9);
   }
 
   /** The rotation matrix as a column-major 4x4 (no translation), a new Float32Array(16) or into `out`. */
   toMat4(out = undefined) {
     const F = "Quat.toMat4";
-    readQ(F, "this", this);
-    stage4(Q[0], Q[1], Q[2], Q[3]);
-    if (!quatToMat4()) twin(F, (O(), raw.quat_to_mat4(Q[0], Q[1], Q[2], Q[3])), 16);
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (!quatToMat4(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_to_mat4(ax, ay, az, aw)), 16);
     return result(F, out, K, 16);
   }
 
@@ -496,24 +657,60 @@ export class Quat {
     const F = "Quat.toAxisAngle";
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_to_axis_angle(Q[0], Q[1], Q[2], Q[3]) !== 0) throw fail(F);
+    if (raw.quat_to_axis_angle(QA[0], QA[1], QA[2], QA[3]) !== 0) throw fail(F);
     return { axis: new F32([o[0], o[1], o[2]]), angle: o[3] };
   }
 
   /** Spherical linear interpolation to `b` along the shorter arc; within 1e-6 rad of exact. */
   slerp(b, t, out = undefined) {
-    return interp(this, "Quat.slerp", SLERP, quatSlerp, b, t, out);
+    const F = "Quat.slerp";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (b === null || typeof b !== "object") notQuat(F, "b", b);
+    const bx = b.x;
+    const by = b.y;
+    const bz = b.z;
+    const bw = b.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
+    if (typeof t !== "number") num(F, "t", t);
+    if (!quatSlerp(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw), fr(t))) twin(F, (O(), raw.quat_interp(SLERP, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
   /** Slerp along the longer arc. */
   slerpLong(b, t, out = undefined) {
-    return interp(this, "Quat.slerpLong", SLERP_LONG, null, b, t, out);
+    read2("Quat.slerpLong", this, b, "b");
+    if (typeof t !== "number") num("Quat.slerpLong", "t", t);
+    P[8] = t;
+    interpTwin("Quat.slerpLong", SLERP_LONG);
+    return giveK("Quat.slerpLong", out);
   }
 
   /** Normalized linear interpolation along the shorter arc. */
   nlerp(b, t, out = undefined) {
-    return interp(this, "Quat.nlerp", NLERP, quatNlerp, b, t, out);
+    const F = "Quat.nlerp";
+    if (this === null || typeof this !== "object") notQuat(F, "this", this);
+    const ax = this.x;
+    const ay = this.y;
+    const az = this.z;
+    const aw = this.w;
+    if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
+    if (b === null || typeof b !== "object") notQuat(F, "b", b);
+    const bx = b.x;
+    const by = b.y;
+    const bz = b.z;
+    const bw = b.w;
+    if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
+    if (typeof t !== "number") num(F, "t", t);
+    if (!quatNlerp(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw), fr(t))) twin(F, (O(), raw.quat_interp(NLERP, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
+    return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
+
 
 
   /** This rotation to the power `t`: the same axis, `t` times the angle. */
@@ -522,7 +719,7 @@ export class Quat {
     num(F, "t", t);
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_pow(Q[0], Q[1], Q[2], Q[3], t) !== 0) throw fail(F);
+    if (raw.quat_pow(QA[0], QA[1], QA[2], QA[3], t) !== 0) throw fail(F);
     return give(F, out, o);
   }
 
@@ -530,12 +727,12 @@ export class Quat {
   swingTwist(a, b, c) {
     const F = "Quat.swingTwist";
     readV(F, "axis", a, b, c);
-    const x = V[0];
-    const y = V[1];
-    const z = V[2];
+    const x = VA[0];
+    const y = VA[1];
+    const z = VA[2];
     readQ(F, "this", this);
     const o = O();
-    if (raw.quat_swing_twist(Q[0], Q[1], Q[2], Q[3], x, y, z) !== 0) throw fail(F);
+    if (raw.quat_swing_twist(QA[0], QA[1], QA[2], QA[3], x, y, z) !== 0) throw fail(F);
     return { swing: new Quat(o[0], o[1], o[2], o[3]), twist: new Quat(o[4], o[5], o[6], o[7]) };
   }
 
@@ -543,7 +740,7 @@ export class Quat {
   toArray(out = undefined, offset = 0) {
     const F = "Quat.toArray";
     readQ(F, "this", this);
-    const v = [Q[0], Q[1], Q[2], Q[3]];
+    const v = [QA[0], QA[1], QA[2], QA[3]];
     if (out === undefined) return new F32(v);
     const at = num(F, "offset", offset);
     if (!Number.isInteger(at) || at < 0) throw new RangeError(`${F}: \`offset\` must be a non-negative integer, got ${at}`);
@@ -553,76 +750,20 @@ export class Quat {
   /** `[x, y, z, w]`, for `JSON.stringify`. */
   toJSON() {
     readQ("Quat.toJSON", "this", this);
-    return [Q[0], Q[1], Q[2], Q[3]];
+    return [QA[0], QA[1], QA[2], QA[3]];
   }
 
   /** `"Quat(x, y, z, w)"` with the shortest decimals that read back as the same f32. */
   toString() {
     readQ("Quat.toString", "this", this);
-    return `Quat(${f32String(Q[0])}, ${f32String(Q[1])}, ${f32String(Q[2])}, ${f32String(Q[3])})`;
+    return `Quat(${f32String(QA[0])}, ${f32String(QA[1])}, ${f32String(QA[2])}, ${f32String(QA[3])})`;
   }
-}
-
-/** A one-quaternion operation: `kernel` (or null: wasm only), else its twin `f`. */
-function unary(self, F, kernel, f, out) {
-  if (self == null) notQuat(F, "this", self);
-  const x = self.x;
-  const y = self.y;
-  const z = self.z;
-  const w = self.w;
-  if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") notQuat(F, "this", self);
-  stage4(x, y, z, w);
-  if (kernel === null || !kernel()) twin(F, (O(), f(x, y, z, w)), 4);
-  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK(F, out);
 }
 
 // What `raw.quat_interp` computes (see crates/nodrift-wasm/src/quat.rs).
 const SLERP = 0;
 const SLERP_LONG = 1;
 const NLERP = 2;
-
-function interp(self, F, kind, kernel, b, t, out) {
-  if (self == null) notQuat(F, "this", self);
-  const ax = self.x;
-  const ay = self.y;
-  const az = self.z;
-  const aw = self.w;
-  if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", self);
-  if (b === null || typeof b !== "object") notQuat(F, "b", b);
-  const bx = b.x;
-  const by = b.y;
-  const bz = b.z;
-  const bw = b.w;
-  if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
-  if (typeof t !== "number") num(F, "t", t);
-  stage4(ax, ay, az, aw);
-  A[4] = bx;
-  A[5] = by;
-  A[6] = bz;
-  A[7] = bw;
-  A[8] = t;
-  if (kernel === null || !kernel()) {
-    twin(F, (O(), raw.quat_interp(kind, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
-  }
-  return out === undefined ? new Quat(K[0], K[1], K[2], K[3]) : setK(F, out);
-}
-
-/** `raw.quat_pair(op)` of `self` and `r` (named `name`), by its kernel where it can: into `K`. */
-function pair(self, F, op, kernel, r, name, epsilon) {
-  readQ(F, "this", self);
-  const ax = Q[0];
-  const ay = Q[1];
-  const az = Q[2];
-  const aw = Q[3];
-  readQ(F, name, r);
-  stage4(ax, ay, az, aw);
-  A[4] = Q[0];
-  A[5] = Q[1];
-  A[6] = Q[2];
-  A[7] = Q[3];
-  A[8] = epsilon;
-  if (!kernel()) twin(F, (O(), raw.quat_pair(op, ax, ay, az, aw, Q[0], Q[1], Q[2], Q[3], epsilon)), 1 + 3 * (op === HAMILTON));
-}
 
 function fromVectors(F, kind, names, a, b) {
   const f = numbers(F, names[0], a, 3);

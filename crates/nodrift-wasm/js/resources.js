@@ -10,6 +10,13 @@ import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { Trs } from "./trs.js";
 import { clip, describe, fail, O, RATES, SOURCES, STRATEGIES, wasmMemory } from "./wasm.js";
 
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var QA = Q;
+var VA = V;
+
+
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 
 export function freed(F, what) {
@@ -156,7 +163,7 @@ export class TransformPool {
     object(F, "trs", trs, "a Trs");
     const tv = numbers(F, "trs.translation", trs.translation, 3);
     readQ(F, "trs.rotation", trs.rotation);
-    const q = [Q[0], Q[1], Q[2], Q[3]];
+    const q = [QA[0], QA[1], QA[2], QA[3]];
     const sv = numbers(F, "trs.scale", trs.scale, 3);
     for (const v of [...tv, ...q, ...sv]) finite32(F, "trs", v);
     // Views taken after every argument was read: a getter may have grown memory or freed this.
@@ -181,7 +188,7 @@ export class TransformPool {
     const F = "TransformPool.setRotation";
     const i = TransformPool.#index(this, F, index);
     readQ(F, "rotation", q);
-    const v = [Q[0], Q[1], Q[2], Q[3]];
+    const v = [QA[0], QA[1], QA[2], QA[3]];
     for (const x of v) finite32(F, "rotation", x);
     TransformPool.#view(this, F, 1).set(v, 4 * i);
     return this;
@@ -190,7 +197,7 @@ export class TransformPool {
   static #setVec(self, F, name, k, index, a, b, c) {
     const i = TransformPool.#index(self, F, index);
     readV(F, name, a, b, c);
-    const v = [V[0], V[1], V[2]];
+    const v = [VA[0], VA[1], VA[2]];
     for (const x of v) finite32(F, name, x);
     TransformPool.#view(self, F, k).set(v, 3 * i);
     return self;

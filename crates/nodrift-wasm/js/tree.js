@@ -15,6 +15,13 @@ import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { bufferHandle, bufferView, freed, notMade } from "./resources.js";
 import { clip, describe, fail, O, wasmMemory } from "./wasm.js";
 
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var QA = Q;
+var VA = V;
+
+
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 const MAX_TREE = 2 ** 22;
 /** Ids per chunk of `writeWorldMatrices(out, ids)` (IDS_CHUNK in src/tree.rs). */
@@ -60,7 +67,7 @@ function finite3f(F, name, v) {
 /** `[x, y, z, w]` of a rotation argument, each finite as an f32. */
 function rotation(F, name, q) {
   readQ(F, name, q);
-  const r = [Q[0], Q[1], Q[2], Q[3]];
+  const r = [QA[0], QA[1], QA[2], QA[3]];
   for (let i = 0; i < 4; i++) finite32(F, `${name}.${"xyzw"[i]}`, r[i]);
   return r;
 }
@@ -257,7 +264,7 @@ export class TransformTree {
     TransformTree.#live(this, F);
     const i = nodeId(F, "id", id);
     readV(F, "translation", a, b, c);
-    const v = finite3(F, "translation", [V[0], V[1], V[2]]);
+    const v = finite3(F, "translation", [VA[0], VA[1], VA[2]]);
     const h = TransformTree.#live(this, F);
     if (raw.tree_set_translation(h, i, v[0], v[1], v[2]) !== 0) throw fail(F);
     return this;
@@ -280,7 +287,7 @@ export class TransformTree {
     TransformTree.#live(this, F);
     const i = nodeId(F, "id", id);
     readV(F, "scale", a, b, c);
-    const v = finite3f(F, "scale", [V[0], V[1], V[2]]);
+    const v = finite3f(F, "scale", [VA[0], VA[1], VA[2]]);
     const h = TransformTree.#live(this, F);
     if (raw.tree_set_scale(h, i, v[0], v[1], v[2]) !== 0) throw fail(F);
     return this;

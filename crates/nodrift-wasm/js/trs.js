@@ -7,6 +7,15 @@ import { A, K, trsInverse, trsLerp, trsMul, trsToMat4, trsTransform } from "./ke
 import { f32String, putMatrix, Q, Quat, readQ, readV, setQ, twin, V } from "./quat.js";
 import { clip, fail, O } from "./wasm.js";
 
+// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
+// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
+// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+var OP = A;
+var RS = K;
+var QA = Q;
+var VA = V;
+
+
 // The numbers of the last one or two transforms read by `readT`: `this` at 0, `other` at 10,
 // each as translation, rotation, scale. Read into this buffer, so that reading allocates
 // nothing; `S` stages one field. Callers copy what they need before reading the next value
@@ -32,10 +41,10 @@ function readT(func, name, v, at = 0) {
   const t1 = S[1];
   const t2 = S[2];
   readQ(func, f[1], r);
-  const rx = Q[0];
-  const ry = Q[1];
-  const rz = Q[2];
-  const rw = Q[3];
+  const rx = QA[0];
+  const ry = QA[1];
+  const rz = QA[2];
+  const rw = QA[3];
   numbersInto(func, f[2], s, 3, S, 0);
   T[at] = t0;
   T[at + 1] = t1;
@@ -73,27 +82,27 @@ function readPair(F, self, other) {
   T[7] = a7;
   T[8] = a8;
   T[9] = a9;
-  for (let i = 0; i < 20; i++) A[i] = T[i];
+  for (let i = 0; i < 20; i++) OP[i] = T[i];
 }
 
 /** Stages T[0..10] in `A` for a kernel. */
 function stage1() {
-  for (let i = 0; i < 10; i++) A[i] = T[i];
+  for (let i = 0; i < 10; i++) OP[i] = T[i];
 }
 
-/** The ten numbers `K[0..10]` as `out` (a new Trs when undefined). */
+/** The ten numbers `RS[0..10]` as `out` (a new Trs when undefined). */
 function give(func, out) {
   if (out === undefined) return make();
-  const t0 = K[0];
-  const t1 = K[1];
-  const t2 = K[2];
-  const rx = K[3];
-  const ry = K[4];
-  const rz = K[5];
-  const rw = K[6];
-  const s0 = K[7];
-  const s1 = K[8];
-  const s2 = K[9];
+  const t0 = RS[0];
+  const t1 = RS[1];
+  const t2 = RS[2];
+  const rx = RS[3];
+  const ry = RS[4];
+  const rz = RS[5];
+  const rw = RS[6];
+  const s0 = RS[7];
+  const s1 = RS[8];
+  const s2 = RS[9];
   object(func, "out", out, "a Trs to write the result into");
   const t = out.translation;
   const s = out.scale;
@@ -115,19 +124,19 @@ function give(func, out) {
   return out;
 }
 
-/** A new Trs of `K[0..10]` (f32 values already: nothing to check). */
+/** A new Trs of `RS[0..10]` (f32 values already: nothing to check). */
 function make() {
   const t = Object.create(Trs.prototype);
   const tr = new F32(3);
-  tr[0] = K[0];
-  tr[1] = K[1];
-  tr[2] = K[2];
+  tr[0] = RS[0];
+  tr[1] = RS[1];
+  tr[2] = RS[2];
   const sc = new F32(3);
-  sc[0] = K[7];
-  sc[1] = K[8];
-  sc[2] = K[9];
+  sc[0] = RS[7];
+  sc[1] = RS[8];
+  sc[2] = RS[9];
   t.translation = tr;
-  t.rotation = new Quat(K[3], K[4], K[5], K[6]);
+  t.rotation = new Quat(RS[3], RS[4], RS[5], RS[6]);
   t.scale = sc;
   return t;
 }
@@ -165,10 +174,10 @@ function store(F, self, key, value) {
 /** A new Quat of the rotation argument, each component finite as an f32. */
 function rotationOf(F, rotation) {
   readQ(F, "rotation", rotation);
-  const x = Q[0];
-  const y = Q[1];
-  const z = Q[2];
-  const w = Q[3];
+  const x = QA[0];
+  const y = QA[1];
+  const z = QA[2];
+  const w = QA[3];
   if (!(Number.isFinite(Math.fround(x)) && Number.isFinite(Math.fround(y)) && Number.isFinite(Math.fround(z)) && Number.isFinite(Math.fround(w)))) {
     finite32(F, "rotation.x", x);
     finite32(F, "rotation.y", y);
@@ -221,7 +230,7 @@ export class Trs {
     const F = "Trs.setTranslation";
     if (this == null) notTrs(F, this);
     readV(F, "translation", a, b, c);
-    writeInto(F, "this.translation", this.translation, finite3(F, "translation", [V[0], V[1], V[2]]));
+    writeInto(F, "this.translation", this.translation, finite3(F, "translation", [VA[0], VA[1], VA[2]]));
     return this;
   }
 
@@ -238,7 +247,7 @@ export class Trs {
     const F = "Trs.setScale";
     if (this == null) notTrs(F, this);
     readV(F, "scale", a, b, c);
-    writeInto(F, "this.scale", this.scale, finite3(F, "scale", [V[0], V[1], V[2]]));
+    writeInto(F, "this.scale", this.scale, finite3(F, "scale", [VA[0], VA[1], VA[2]]));
     return this;
   }
 
@@ -391,7 +400,7 @@ function matrixOf(self, F, op, out) {
 
 function pair(self, F, op, other, t, out) {
   readPair(F, self, other);
-  A[20] = t;
+  OP[20] = t;
   const ok = op === MUL ? trsMul() : trsLerp();
   if (!ok) twin(F, (O(), rawPair(op, t)), 10);
   return give(F, out);
@@ -400,22 +409,22 @@ function pair(self, F, op, other, t, out) {
 function transform(self, F, point, a, b, c, d) {
   const used = readV(F, point ? "point" : "vector", a, b, c);
   const out = used === 3 ? d : b;
-  const x = V[0];
-  const y = V[1];
-  const z = V[2];
+  const x = VA[0];
+  const y = VA[1];
+  const z = VA[2];
   readT(F, "this", self);
   stage1();
-  A[10] = x;
-  A[11] = y;
-  A[12] = z;
+  OP[10] = x;
+  OP[11] = y;
+  OP[12] = z;
   if (!trsTransform(point)) {
     twin(F, (O(), raw.trs_transform(point, T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], x, y, z)), 3);
   }
   if (out === undefined) {
     const v = new F32(3);
-    v[0] = K[0];
-    v[1] = K[1];
-    v[2] = K[2];
+    v[0] = RS[0];
+    v[1] = RS[1];
+    v[2] = RS[2];
     return v;
   }
   return result(F, out, K, 3);
@@ -437,7 +446,7 @@ export function decomposePolar(m) {
   const F = "decomposePolar";
   putMatrix(F, "m", m, 16);
   twin(F, (O(), raw.trs_decompose_polar()), 11);
-  const residual = K[10];
+  const residual = RS[10];
   return { trs: give(F, undefined), residual };
 }
 
