@@ -16,7 +16,7 @@ const samples = Number(process.env.NODRIFT_TWIN_SAMPLES ?? 1e6);
 test(`every JS kernel gives its wasm twin's bits (${samples} inputs each)`, () => {
   const { report, untested, exported } = runTwins({ kernels, raw, out: O, orders: EULER_ORDERS.length, samples });
   assert.deepEqual(untested, [], "kernels without a twin in tests/twins/twins.mjs");
-  assert.ok(exported.length >= 20, `only ${exported.length} kernels exported`);
+  assert.ok(exported.length >= 15, `only ${exported.length} kernels exported`);
   for (const [name, r] of Object.entries(report)) {
     console.log(`${name.padEnd(18)} compared ${r.compared}, declined ${r.declined}, mismatches ${r.mismatchCount}`);
   }

@@ -218,64 +218,6 @@ export function twins(k, raw, orders) {
       js: (x) => k.quatRotateVec3(f(x[0]), f(x[1]), f(x[2]), f(x[3]), f(x[4]), f(x[5]), f(x[6])),
       wasm: (x) => raw.quat_rotate_vec3(x[0], x[1], x[2], x[3], x[4], x[5], x[6]),
     }),
-    quatFromAxisAngle: T(4, {
-      complete: false,
-      make: (m, x) => {
-        x[0] = m.vec();
-        x[1] = m.vec();
-        x[2] = m.vec();
-        x[3] = m.angle();
-      },
-      js: kq4(k.quatFromAxisAngle),
-      wasm: rq4(raw.quat_from_axis_angle),
-    }),
-    quatFromEuler: T(4, {
-      complete: false,
-      make: (m, x) => {
-        x[0] = m.angle();
-        x[1] = m.angle();
-        x[2] = m.angle();
-        // Now and then one past the last order, which the kernel declines and the twin rejects.
-        x[3] = m.pick(orderList);
-      },
-      js: (x) => k.quatFromEuler(f(x[0]), f(x[1]), f(x[2]), x[3]),
-      wasm: (x) => raw.quat_from_euler(x[0], x[1], x[2], x[3]),
-    }),
-    quatToEuler: T(3, {
-      complete: true,
-      make: (m, x) => {
-        x[4] = m.pick(validOrders);
-        const u = m.pick(L4);
-        if (u === 0) {
-          m.quat(x, 0);
-          return;
-        }
-        // Near and at gimbal lock: a rotation from Euler angles whose middle angle is at or
-        // within a hair of its singular value (+-pi/2 for Tait-Bryan, 0 and pi for proper).
-        const o = x[4] % 12;
-        const singular = o < 6 ? m.pick(L5) : m.pick(L6);
-        const mid = u === 1 ? singular : singular + (m.pick(L7) * 2 ** -(m.pick(L8)));
-        if (!k.quatFromEuler(Math.fround(m.vec() % 3), Math.fround(mid), Math.fround(m.vec() % 3), x[4])) {
-          m.quat(x, 0);
-          return;
-        }
-        x[0] = k.K[0];
-        x[1] = k.K[1];
-        x[2] = k.K[2];
-        x[3] = k.K[3];
-      },
-      js: (x) => k.quatToEuler(f(x[0]), f(x[1]), f(x[2]), f(x[3]), x[4]),
-      wasm: (x) => raw.quat_to_euler(x[0], x[1], x[2], x[3], x[4]),
-    }),
-    quatSlerp: T(4, {
-      complete: false,
-      make: (m, x) => {
-        q8(m, x);
-        x[8] = m.param();
-      },
-      js: kq9(k.quatSlerp),
-      wasm: (x) => raw.quat_interp(0, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]),
-    }),
     quatNlerp: T(4, {
       complete: true,
       make: (m, x) => {
@@ -314,12 +256,6 @@ export function twins(k, raw, orders) {
       make: trsPair,
       js: () => k.trsMul(),
       wasm: (x) => raw.trs_pair(0, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12], x[13], x[14], x[15], x[16], x[17], x[18], x[19], 0),
-    }),
-    trsLerp: T(10, {
-      complete: false,
-      make: trsPair,
-      js: () => k.trsLerp(),
-      wasm: (x) => raw.trs_pair(2, x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8], x[9], x[10], x[11], x[12], x[13], x[14], x[15], x[16], x[17], x[18], x[19], x[20]),
     }),
   };
 }

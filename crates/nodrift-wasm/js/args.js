@@ -80,11 +80,20 @@ function wrongLength(func, name, given, expected) {
 
 /**
  * The `n` numbers of an array-like (a plain array, any number typed array, `arguments`) into
- * `dst[at .. at + n]`, allocating nothing. Typed arrays are read through intrinsics and their
- * elements directly (an index of a typed array reaches its buffer, never a getter); other
- * array-likes are read index by index, once each, and every value must be a number.
+ * the Float64Array `dst[at .. at + n]`, allocating nothing. Typed arrays are read through
+ * intrinsics and their elements directly (an index of a typed array reaches its buffer, never a
+ * getter); other array-likes are read index by index, once each, and every value must be a
+ * number.
  */
 export function numbersInto(func, name, v, n, dst, at) {
+  if (isPlainF32(v)) {
+    // The common case (the fields of a Trs), read at a site that only ever sees Float32Array:
+    // one shared site for every element type would be megamorphic, slow and boxing.
+    const len = v.length;
+    if (len !== n) throw wrongLength(func, name, len, n);
+    copyF32(v, n, dst, at);
+    return;
+  }
   if (v === null || (typeof v !== "object" && typeof v !== "function")) throw typeError(func, name, `an array of ${n} numbers`, v);
   const tag = taTag.call(v);
   if (tag !== undefined) {
@@ -109,11 +118,32 @@ export function numbersInto(func, name, v, n, dst, at) {
   for (let i = 0; i < n; i++) dst[at + i] = got[i];
 }
 
+/**
+ * Whether `v` is a Float32Array whose prototype is `Float32Array.prototype` itself (no subclass
+ * that could override `length`): then `v.length` is the intrinsic, and V8 compiles this check
+ * and that read to a few instructions (calling the intrinsic getters through `.call` it does
+ * not inline).
+ */
+function isPlainF32(v) {
+  return ArrayBuffer.isView(v) && Object.getPrototypeOf(v) === F32_PROTO;
+}
+const F32_PROTO = Float32Array.prototype;
+
+/** `out[i] = o[i]` for a Float32Array `out` (a site of its own, as `copyF32`). */
+function copyTo(out, o, n) {
+  for (let i = 0; i < n; i++) out[i] = o[i];
+}
+
+/** `dst[at + i] = v[i]` for a Float32Array `v`. */
+function copyF32(v, n, dst, at) {
+  for (let i = 0; i < n; i++) dst[at + i] = v[i];
+}
+
 /** The `n` numbers of an array-like as a new plain array (see `numbersInto`). */
 export function numbers(func, name, v, n) {
-  const out = new Array(n);
-  numbersInto(func, name, v, n, out, 0);
-  return out;
+  const f64 = new Float64Array(n);
+  numbersInto(func, name, v, n, f64, 0);
+  return Array.from(f64);
 }
 
 /**
@@ -157,6 +187,12 @@ export function result(func, out, o, n) {
     const r = new F32(n);
     for (let i = 0; i < n; i++) r[i] = o[i];
     return r;
+  }
+  if (isPlainF32(out)) {
+    const len = out.length;
+    if (len !== n) throw wrongLength(func, "out", len, n);
+    copyTo(out, o, n);
+    return out;
   }
   const tag = taTag.call(out);
   if (tag === "Float32Array" || tag === "Float64Array") {

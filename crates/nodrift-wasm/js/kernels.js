@@ -4,23 +4,21 @@
 // Why this works: JS numbers are f64, the core's f64 arithmetic is plain IEEE (no fused
 // multiply-add, no reassociation), and `Math.fround` is exact f32 rounding. An f32 operation
 // is one f64 operation rounded by `fround` (f64 holds the exact product of two f32, and for
-// +, -, * , / and sqrt, rounding first to f64 and then to f32 gives the correctly rounded
-// f32: f64 has more than 2 x 24 + 2 bits). Trigonometry uses the ports of the core's own
-// fdlibm kernels below (`sinCos`, `atan2`), never `Math.sin`-style builtins, which engines
-// implement differently.
+// +, -, *, / and sqrt, rounding first to f64 and then to f32 gives the correctly rounded f32:
+// f64 has more than 2 x 24 + 2 bits). The one trigonometric function, `atan2`, is a port of the
+// core's own fdlibm code, never `Math.atan2`, which engines implement differently.
 //
 // Every kernel takes f32 operands (a quaternion kernel as arguments the caller has rounded with
-// `Math.fround`, a transform kernel from `A`, which rounds them as they are stored), as the wasm
-// boundary rounds its `f32` arguments; it writes its results into `K` and returns `true`; it returns `false`, writing nothing the caller may
-// read, where the core would fail or take a path that is not ported (huge angles, slerp
-// inputs the series cannot take, a TRS product that must be decomposed). The caller then
+// `Math.fround`, a transform kernel from `A`, which rounds them as they are stored), as the
+// wasm boundary rounds its `f32` arguments. It writes its results into `K` and returns `true`,
+// or returns `false`, writing nothing the caller may read, where the core would fail or take a
+// path that is not ported (a TRS product or inverse that must be decomposed). The caller then
 // calls the wasm twin, which gives the result or the error. So a kernel and its twin never
 // disagree on which inputs succeed.
 //
 // Each kernel names its twin (the raw export of crates/nodrift-wasm and the core function
 // behind it) in the line above it; tests/js/twins.test.mjs holds every export of this file to
 // its twin, bit for bit, and fails for an export it does not know.
-import { EULER_PERMUTATIONS, SLERP_SERIES } from "./wasm.js";
 
 // `var`, not `const`: see OP and RS below.
 var fr = Math.fround;
@@ -49,61 +47,7 @@ var OP = A;
 var RS = K;
 
 // ---------------------------------------------------------------------------------------------
-// fdlibm's sin, cos and atan2: ports of crates/nodrift/src/fmath.rs, constant for constant.
-
-const S1 = -1.66666666666666324348e-1;
-const S2 = 8.33333333332248946124e-3;
-const S3 = -1.98412698298579493134e-4;
-const S4 = 2.75573137070700676789e-6;
-const S5 = -2.50507602534068634195e-8;
-const S6 = 1.58969099521155010221e-10;
-const C1 = 4.16666666666666019037e-2;
-const C2 = -1.38888888888741095749e-3;
-const C3 = 2.48015872894767294178e-5;
-const C4 = -2.75573143513906633035e-7;
-const C5 = 2.08757232129817482790e-9;
-const C6 = -1.13596475577881948265e-11;
-const PIO2_1 = 1.57079632673412561417;
-const PIO2_2 = 6.07710050630396597660e-11;
-const PIO2_2T = 2.02226624879595063154e-21;
-const REDUCE_MAX = 1e5;
-const TWO_OVER_PI = 2 / PI;
-
-/** `x` rounded to the nearest integer, ties to even (Rust's `round_ties_even`). */
-function roundTiesEven(x) {
-  const r = Math.round(x); // ties towards +infinity
-  return r - x === 0.5 && r % 2 !== 0 ? r - 1 : r;
-}
-
-// Scratch numbers are held in typed arrays, never in module-level `let`s: a double stored
-// in a module variable is boxed (a heap allocation per store), in a Float64Array it is not.
-/** `sinCos`'s results: sine, cosine. */
-const SC = new Float64Array(2);
-
-/** `fmath::sin_cos` into `SC`; false where the core calls the standard library. */
-function sinCos(x) {
-  if (!(abs(x) <= REDUCE_MAX)) return false;
-  const k = roundTiesEven(x * TWO_OVER_PI);
-  const r = x - k * PIO2_1 - k * PIO2_2 - k * PIO2_2T;
-  const z = r * r;
-  const s = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-  const c = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  const q = ((k % 4) + 4) % 4;
-  if (q === 0) {
-    SC[0] = s;
-    SC[1] = c;
-  } else if (q === 1) {
-    SC[0] = c;
-    SC[1] = -s;
-  } else if (q === 2) {
-    SC[0] = -s;
-    SC[1] = -c;
-  } else {
-    SC[0] = -c;
-    SC[1] = s;
-  }
-  return true;
-}
+// fdlibm's atan2: a port of crates/nodrift/src/fmath.rs, constant for constant.
 
 // The core's ATAN_HI[0], ATAN_LO[0, 1, 3] (ATAN_HI[1] is pi/4; index 2 is never selected).
 const ATAN_HI0 = 4.63647609000806093515e-1;
@@ -284,11 +228,14 @@ export function quatInverse(a, b, c, d) {
 
 // twin: quat_normalize -> nodrift::quat::normalize
 export function quatNormalize(x, y, z, w) {
-  if (!unitF64(x, y, z, w)) return false;
-  RS[0] = fr(U[0]);
-  RS[1] = fr(U[1]);
-  RS[2] = fr(U[2]);
-  RS[3] = fr(U[3]);
+  // unitF64, written out (see rotateVec3).
+  if (!finite4(x, y, z, w)) return false;
+  const len = sqrt(x * x + y * y + z * z + w * w);
+  if (len === 0) return false;
+  RS[0] = fr(x / len);
+  RS[1] = fr(y / len);
+  RS[2] = fr(z / len);
+  RS[3] = fr(w / len);
   return true;
 }
 
@@ -316,11 +263,22 @@ function rotateF64(qx, qy, qz, qw, vx, vy, vz, at) {
 // twin: quat_rotate_vec3 -> nodrift::quat::rotate_vec3
 export function quatRotateVec3(x, y, z, w, a, b, c) {
   if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return false;
-  if (!unitF64(x, y, z, w)) return false;
-  rotateF64(U[0], U[1], U[2], U[3], a, b, c, 0);
-  const rx = fr(RS[0]);
-  const ry = fr(RS[1]);
-  const rz = fr(RS[2]);
+  // unitF64 and rotateF64, written out: V8 inlines small functions only up to a budget, and a
+  // call it does not inline boxes every double argument (an allocation each).
+  if (!finite4(x, y, z, w)) return false;
+  const len = sqrt(x * x + y * y + z * z + w * w);
+  if (len === 0) return false;
+  const qx = x / len;
+  const qy = y / len;
+  const qz = z / len;
+  const qw = w / len;
+  const b2 = qx * qx + qy * qy + qz * qz;
+  const k1 = qw * qw - b2;
+  const d = (a * qx + b * qy + c * qz) * 2.0;
+  const k3 = qw * 2.0;
+  const rx = fr(a * k1 + qx * d + (qy * c - b * qz) * k3);
+  const ry = fr(b * k1 + qy * d + (qz * a - c * qx) * k3);
+  const rz = fr(c * k1 + qz * d + (qx * b - a * qy) * k3);
   if (!isFinite(rx) || !isFinite(ry) || !isFinite(rz)) return false;
   RS[0] = rx;
   RS[1] = ry;
@@ -377,256 +335,22 @@ export function quatToMat4(x, y, z, w) {
   return true;
 }
 
-// twin: quat_from_axis_angle -> nodrift::quat::from_axis_angle
-export function quatFromAxisAngle(a, b, c, t) {
-  if (!isFinite(a) || !isFinite(b) || !isFinite(c) || !isFinite(t)) return false;
-  const len = sqrt(a * a + b * b + c * c);
-  if (len === 0) return false;
-  if (!sinCos(t * 0.5)) return false;
-  RS[0] = fr((a / len) * SC[0]);
-  RS[1] = fr((b / len) * SC[0]);
-  RS[2] = fr((c / len) * SC[0]);
-  RS[3] = fr(SC[1]);
-  return true;
-}
-
-/** `mulF64`'s result. */
-const P = new Float64Array(4);
-/** The DQuat product `(x0..w0) * (x1..w1)` (glam's f64 formula) into `P`. */
-function mulF64(x0, y0, z0, w0, x1, y1, z1, w1) {
-  // The arguments are numbers already read (some of them from P itself).
-  P[0] = w0 * x1 + x0 * w1 + y0 * z1 - z0 * y1;
-  P[1] = w0 * y1 - x0 * z1 + y0 * w1 + z0 * x1;
-  P[2] = w0 * z1 + x0 * y1 - y0 * x1 + z0 * w1;
-  P[3] = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1;
-}
-
-// Elementary rotations of `fromEuler`: sin and cos of each half angle, by axis.
-const E = new Float64Array(12);
-
-/** The elementary rotation `i` (0-2) of `order` at `angle` into E[4i..]; false for a huge angle. */
-function elementary(i, axis, angle) {
-  if (!sinCos(angle * 0.5)) return false;
-  const at = 4 * i;
-  E[at] = 0;
-  E[at + 1] = 0;
-  E[at + 2] = 0;
-  E[at + axis] = SC[0];
-  E[at + 3] = SC[1];
-  return true;
-}
-
-// twin: quat_from_euler -> nodrift::euler::try_from_euler
-export function quatFromEuler(x, y, z, order) {
-  const p = EULER_PERMUTATIONS[order];
-  if (p === undefined) return false;
-  if (!isFinite(x) || !isFinite(y) || !isFinite(z)) return false;
-  if (!elementary(0, p.axes[0], x) || !elementary(1, p.axes[1], y) || !elementary(2, p.axes[2], z)) return false;
-  if (p.extrinsic) {
-    mulF64(E[8], E[9], E[10], E[11], E[4], E[5], E[6], E[7]);
-    mulF64(P[0], P[1], P[2], P[3], E[0], E[1], E[2], E[3]);
-  } else {
-    mulF64(E[0], E[1], E[2], E[3], E[4], E[5], E[6], E[7]);
-    mulF64(P[0], P[1], P[2], P[3], E[8], E[9], E[10], E[11]);
-  }
-  RS[0] = fr(P[0]);
-  RS[1] = fr(P[1]);
-  RS[2] = fr(P[2]);
-  RS[3] = fr(P[3]);
-  return true;
-}
-
-/** `x` wrapped into `[-pi, pi]` as `euler::to_euler_f64` does. */
-function wrap(x) {
-  if (x > PI) return x - 2.0 * PI;
-  if (x < -PI) return x + 2.0 * PI;
-  return x;
-}
-
-// twin: quat_to_euler -> nodrift::euler::to_euler
-export function quatToEuler(x, y, z, w, order) {
-  const p = EULER_PERMUTATIONS[order];
-  if (p === undefined) return false;
-  if (!unitF64(x, y, z, w)) return false;
-  // quat::canonical_f64: the hemisphere w >= 0; at w = 0 the first non-zero component > 0.
-  let qx = U[0];
-  let qy = U[1];
-  let qz = U[2];
-  let qw = U[3];
-  const leading = qx !== 0 ? qx : qy !== 0 ? qy : qz !== 0 ? qz : 0;
-  if (qw < 0 || (qw === 0 && leading < 0)) {
-    qx = -qx;
-    qy = -qy;
-    qz = -qz;
-    qw = -qw;
-  }
-  // euler::permuted
-  const vi = p.i === 0 ? qx : p.i === 1 ? qy : qz;
-  const vj = p.j === 0 ? qx : p.j === 1 ? qy : qz;
-  const vk = p.k === 0 ? qx : p.k === 1 ? qy : qz;
-  const sign = p.sign;
-  let pa;
-  let pb;
-  let pc;
-  let pd;
-  if (p.proper) {
-    pa = qw;
-    pb = vi;
-    pc = vj;
-    pd = vk * sign;
-  } else {
-    pa = qw - vj;
-    pb = vi + vk * sign;
-    pc = vj + qw;
-    pd = vk * sign - vi;
-  }
-  // euler::to_euler_f64
-  const ab = sqrt(pa * pa + pb * pb);
-  const cd = sqrt(pc * pc + pd * pd);
-  let middle = 2.0 * atan2(cd, ab);
-  const halfSum = atan2(pb, pa);
-  const halfDiff = atan2(pd, pc);
-  const ext = p.extrinsic;
-  let first;
-  let third;
-  if (cd === 0) {
-    if (ext) {
-      first = 2.0 * halfSum;
-      third = 0.0;
-    } else {
-      first = 0.0;
-      third = 2.0 * halfSum;
-    }
-  } else if (ab === 0) {
-    if (ext) {
-      first = -2.0 * halfDiff;
-      third = 0.0;
-    } else {
-      first = 0.0;
-      third = 2.0 * halfDiff;
-    }
-  } else {
-    first = halfSum - halfDiff;
-    third = halfSum + halfDiff;
-  }
-  if (!p.proper) {
-    third *= sign;
-    middle -= FRAC_PI_2;
-  }
-  if (!ext) {
-    const t = first;
-    first = third;
-    third = t;
-  }
-  RS[0] = fr(wrap(first));
-  RS[1] = fr(middle);
-  RS[2] = fr(wrap(third));
-  return true;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Slerp: the polynomial path of crates/nodrift/src/batch/slerp.rs for one pair (`slerp_one`),
-// in f32 as its lanes compute it, then normalized in f64.
-
-const TINY = fr(1e-18);
-const HUGE = fr(1e18);
-const TERMS = 16;
-// p_k for s = 1 - t (PD) and s = t (PT), k = 0..16.
-const PD = new Float64Array(TERMS + 1);
-const PT = new Float64Array(TERMS + 1);
-
-/** `Weights::new`'s coefficients `p_k` for `s2 = s²` into `p`. */
-function weights(p, s2) {
-  const u = SLERP_SERIES.u;
-  const v = SLERP_SERIES.v;
-  p[0] = 1;
-  for (let i = 0; i < TERMS; i++) p[i + 1] = fr(p[i] * fr(fr(u[i] * s2) - v[i]));
-}
-
-/** `Powers::poly`: `sum p[k] y^k` by Estrin's scheme, in f32. */
-function poly(p, y, y2, y4, y8, y16) {
-  const a0 = fr(p[0] + fr(p[1] * y));
-  const a1 = fr(p[2] + fr(p[3] * y));
-  const a2 = fr(p[4] + fr(p[5] * y));
-  const a3 = fr(p[6] + fr(p[7] * y));
-  const a4 = fr(p[8] + fr(p[9] * y));
-  const a5 = fr(p[10] + fr(p[11] * y));
-  const a6 = fr(p[12] + fr(p[13] * y));
-  const a7 = fr(p[14] + fr(p[15] * y));
-  const b0 = fr(a0 + fr(a1 * y2));
-  const b1 = fr(a2 + fr(a3 * y2));
-  const b2 = fr(a4 + fr(a5 * y2));
-  const b3 = fr(a6 + fr(a7 * y2));
-  const c0 = fr(b0 + fr(b1 * y4));
-  const c1 = fr(b2 + fr(b3 * y4));
-  return fr(fr(c0 + fr(c1 * y8)) + fr(p[TERMS] * y16));
-}
-
-/** The f32 dot product of `F32x4::dot4`. */
-function dot4f(ax, ay, az, aw, bx, by, bz, bw) {
-  return fr(fr(fr(fr(ax * bx) + fr(ay * by)) + fr(az * bz)) + fr(aw * bw));
-}
-
-// twin: quat_interp(SLERP) -> nodrift::interp::slerp
-export function quatSlerp(ax, ay, az, aw, bx, by, bz, bw, t) {
-  // Weights::new: the series holds for t in [0, 1] (written so that NaN fails). Before init
-  // the series is not read yet: the caller's wasm call then reports that.
-  if (!(0 <= t && t <= 1) || SLERP_SERIES.u.length !== TERMS) return false;
-  // prepare
-  const la = fr(sqrt(dot4f(ax, ay, az, aw, ax, ay, az, aw)));
-  const lb = fr(sqrt(dot4f(bx, by, bz, bw, bx, by, bz, bw)));
-  if (!(TINY < la && TINY < lb && la < HUGE && lb < HUGE)) return false;
-  const d = dot4f(ax, ay, az, aw, bx, by, bz, bw);
-  const lab = fr(la * lb);
-  // slerp_one's idle lanes are zero, so the kernel always takes the hemisphere from the f64 dot.
-  const sign = ax * bx + ay * by + az * bz + aw * bw < 0 ? -1 : 1;
-  const r = fr(1 / lab);
-  let xc = fr(fr(sign * d) * r);
-  xc = xc < 0 ? 0 : xc; // pmax(x, 0)
-  xc = 1 < xc ? 1 : xc; // pmin(x, 1)
-  const ia = fr(lb * r);
-  const ib = fr(fr(sign * la) * r);
-  const y = fr(xc - 1);
-  // Weights
-  const dd = fr(1 - t);
-  weights(PD, fr(dd * dd));
-  weights(PT, fr(t * t));
-  // blend
-  const y2 = fr(y * y);
-  const y4 = fr(y2 * y2);
-  const y8 = fr(y4 * y4);
-  const y16 = fr(y8 * y8);
-  const ad = poly(PD, y, y2, y4, y8, y16);
-  const at = poly(PT, y, y2, y4, y8, y16);
-  const wa = fr(fr(ad * dd) * ia);
-  const wb = fr(fr(at * t) * ib);
-  const qx = fr(fr(ax * wa) + fr(bx * wb));
-  const qy = fr(fr(ay * wa) + fr(by * wb));
-  const qz = fr(fr(az * wa) + fr(bz * wb));
-  const qw = fr(fr(aw * wa) + fr(bw * wb));
-  // Normalized in f64.
-  const len = sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
-  if (!(isFinite(len) && len > 0.5)) return false;
-  RS[0] = fr(qx / len);
-  RS[1] = fr(qy / len);
-  RS[2] = fr(qz / len);
-  RS[3] = fr(qw / len);
-  return true;
-}
-
 // twin: quat_interp(NLERP) -> nodrift::interp::nlerp
 export function quatNlerp(ax, ay, az, aw, bx, by, bz, bw, t) {
   if (!isFinite(t)) return false;
-  if (!unitF64(ax, ay, az, aw)) return false;
-  const x0 = U[0];
-  const y0 = U[1];
-  const z0 = U[2];
-  const w0 = U[3];
-  if (!unitF64(bx, by, bz, bw)) return false;
-  let x1 = U[0];
-  let y1 = U[1];
-  let z1 = U[2];
-  let w1 = U[3];
+  // unitF64 of each, written out (see quatRotateVec3).
+  if (!finite4(ax, ay, az, aw) || !finite4(bx, by, bz, bw)) return false;
+  const la = sqrt(ax * ax + ay * ay + az * az + aw * aw);
+  const lb = sqrt(bx * bx + by * by + bz * bz + bw * bw);
+  if (la === 0 || lb === 0) return false;
+  const x0 = ax / la;
+  const y0 = ay / la;
+  const z0 = az / la;
+  const w0 = aw / la;
+  let x1 = bx / lb;
+  let y1 = by / lb;
+  let z1 = bz / lb;
+  let w1 = bw / lb;
   if (x0 * x1 + y0 * y1 + z0 * z1 + w0 * w1 < 0) {
     x1 = -x1;
     y1 = -y1;
@@ -732,8 +456,24 @@ export function trsTransform(point) {
   const v2 = OP[12];
   if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
   if (!isFinite(v0) || !isFinite(v1) || !isFinite(v2)) return false;
-  transformF32(a, b, c, x, y, z, w, s0, s1, s2, v0, v1, v2, point === 1);
-  return isFinite(RS[0]) && isFinite(RS[1]) && isFinite(RS[2]);
+  // transformF32, written out (see quatRotateVec3): R (S v) in f64, plus T for a point.
+  const px = s0 * v0;
+  const py = s1 * v1;
+  const pz = s2 * v2;
+  const b2 = x * x + y * y + z * z;
+  const k1 = w * w - b2;
+  const d = (px * x + py * y + pz * z) * 2.0;
+  const k3 = w * 2.0;
+  const ox = px * k1 + x * d + (y * pz - py * z) * k3;
+  const oy = py * k1 + y * d + (z * px - pz * x) * k3;
+  const oz = pz * k1 + z * d + (x * py - px * y) * k3;
+  const rx = point === 1 ? fr(ox + a) : fr(ox);
+  const ry = point === 1 ? fr(oy + b) : fr(oy);
+  const rz = point === 1 ? fr(oz + c) : fr(oz);
+  RS[0] = rx;
+  RS[1] = ry;
+  RS[2] = rz;
+  return isFinite(rx) && isFinite(ry) && isFinite(rz);
 }
 
 /** `trs::is_identity` */
@@ -833,47 +573,3 @@ export function trsMul() {
   return fits10();
 }
 
-// twin: trs_pair(LERP) -> nodrift::trs::Trs::lerp
-export function trsLerp() {
-  const a0 = OP[0];
-  const a1 = OP[1];
-  const a2 = OP[2];
-  const ax = OP[3];
-  const ay = OP[4];
-  const az = OP[5];
-  const aw = OP[6];
-  const as0 = OP[7];
-  const as1 = OP[8];
-  const as2 = OP[9];
-  const b0 = OP[10];
-  const b1 = OP[11];
-  const b2 = OP[12];
-  const bx = OP[13];
-  const by = OP[14];
-  const bz = OP[15];
-  const bw = OP[16];
-  const bs0 = OP[17];
-  const bs1 = OP[18];
-  const bs2 = OP[19];
-  const t = OP[20];
-  if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
-  if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
-  if (!quatSlerp(ax, ay, az, aw, bx, by, bz, bw, t)) return false;
-  const qx = RS[0];
-  const qy = RS[1];
-  const qz = RS[2];
-  const qw = RS[3];
-  // glam's f32 `Vec3::lerp`: `a * (1 - t) + b * t`.
-  const s = fr(1 - t);
-  RS[0] = fr(fr(a0 * s) + fr(b0 * t));
-  RS[1] = fr(fr(a1 * s) + fr(b1 * t));
-  RS[2] = fr(fr(a2 * s) + fr(b2 * t));
-  RS[3] = qx;
-  RS[4] = qy;
-  RS[5] = qz;
-  RS[6] = qw;
-  RS[7] = fr(fr(as0 * s) + fr(bs0 * t));
-  RS[8] = fr(fr(as1 * s) + fr(bs1 * t));
-  RS[9] = fr(fr(as2 * s) + fr(bs2 * t));
-  return fits10();
-}

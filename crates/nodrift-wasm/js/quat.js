@@ -4,8 +4,8 @@
 import * as raw from "./nodrift_bg.js";
 import { F32, finite, finite32, num, numbers, numbersInto, object, result, typeError, typedArrayTag, writeInto } from "./args.js";
 import {
-  K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatFromAxisAngle, quatFromEuler, quatHamilton, quatInverse,
-  quatLength, quatMul, quatNlerp, quatNormalize, quatRotateVec3, quatSlerp, quatToEuler, quatToMat3, quatToMat4,
+  K, quatAngleTo, quatConjugate, quatDot, quatEquals, quatHamilton, quatInverse, quatLength, quatMul, quatNlerp,
+  quatNormalize, quatRotateVec3, quatToMat3, quatToMat4,
 } from "./kernels.js";
 import { clip, fail, I, O, order } from "./wasm.js";
 
@@ -309,7 +309,8 @@ export class Quat {
     const x = VA[0];
     const y = VA[1];
     const z = VA[2];
-    if (!quatFromAxisAngle(fr(x), fr(y), fr(z), fr(angle))) twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
+    // In wasm: a JS port of the core's sin and cos measured no faster here (docs/design.md).
+    twin(F, (O(), raw.quat_from_axis_angle(x, y, z, angle)), 4);
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 
@@ -321,7 +322,8 @@ export class Quat {
       num("Quat.fromEuler", "b", b);
       num("Quat.fromEuler", "c", c);
     }
-    if (!quatFromEuler(fr(a), fr(b), fr(c), k)) twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
+    // In wasm: the JS port of the core's trigonometry was slower here (docs/design.md).
+    twin("Quat.fromEuler", (O(), raw.quat_from_euler(a, b, c, k)), 4);
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK("Quat.fromEuler", out);
   }
 
@@ -601,7 +603,8 @@ export class Quat {
     const az = this.z;
     const aw = this.w;
     if (typeof ax !== "number" || typeof ay !== "number" || typeof az !== "number" || typeof aw !== "number") notQuat(F, "this", this);
-    if (!quatToEuler(fr(ax), fr(ay), fr(az), fr(aw), k)) twin(F, (O(), raw.quat_to_euler(ax, ay, az, aw, k)), 3);
+    // In wasm: the JS port of the core's atan2 and branches was slower here (docs/design.md).
+    twin(F, (O(), raw.quat_to_euler(ax, ay, az, aw, k)), 3);
     return give3(F, out);
   }
 
@@ -677,7 +680,8 @@ export class Quat {
     const bw = b.w;
     if (typeof bx !== "number" || typeof by !== "number" || typeof bz !== "number" || typeof bw !== "number") notQuat(F, "b", b);
     if (typeof t !== "number") num(F, "t", t);
-    if (!quatSlerp(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw), fr(t))) twin(F, (O(), raw.quat_interp(SLERP, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
+    // In wasm: the core's f32 series is SIMD there; its JS port took twice as long (docs/design.md).
+    twin(F, (O(), raw.quat_interp(SLERP, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 

@@ -3,7 +3,7 @@
 // decomposition, and every error, come from the core through one wasm call.
 import * as raw from "./nodrift_bg.js";
 import { F32, finite, finite32, numbers, numbersInto, object, result, typeError, writable, writeInto } from "./args.js";
-import { A, K, trsInverse, trsLerp, trsMul, trsToMat4, trsTransform } from "./kernels.js";
+import { A, K, trsInverse, trsMul, trsToMat4, trsTransform } from "./kernels.js";
 import { f32String, putMatrix, Q, Quat, readQ, readV, setQ, twin, V } from "./quat.js";
 import { clip, fail, O } from "./wasm.js";
 
@@ -401,7 +401,8 @@ function matrixOf(self, F, op, out) {
 function pair(self, F, op, other, t, out) {
   readPair(F, self, other);
   OP[20] = t;
-  const ok = op === MUL ? trsMul() : trsLerp();
+  // (lerp is all in wasm: its slerp is, see Quat.slerp.)
+  const ok = op === MUL && trsMul();
   if (!ok) twin(F, (O(), rawPair(op, t)), 10);
   return give(F, out);
 }

@@ -31,13 +31,6 @@ export const RATES = [];
 export const STRIDES = [];
 /** Per batch kernel: whether it rejects values (then checked before anything is written). */
 export const CHECKS_VALUES = [];
-/**
- * Per Euler order (by index), what the JS ports in kernels.js need: `axes` as written,
- * `extrinsic`, and the core's `euler::permutation` (`i j k`, `proper`, `sign`).
- */
-export const EULER_PERMUTATIONS = [];
-/** The slerp series' coefficients `u` and `v` (16 each, f32), as the core's kernel uses them. */
-export const SLERP_SERIES = { u: new Float64Array(0), v: new Float64Array(0) };
 
 const orderIndex = new Map();
 
@@ -156,15 +149,8 @@ function setup(exports) {
     const s = name(glue.euler_order_name(i));
     EULER_ORDERS.push(s);
     orderIndex.set(s, i);
-    glue.euler_order_layout(i);
-    const l = O();
-    EULER_PERMUTATIONS.push(Object.freeze({
-      axes: Object.freeze([l[0], l[1], l[2]]), extrinsic: l[3] === 1, i: l[4], j: l[5], k: l[6], proper: l[7] === 1, sign: l[8],
-    }));
   }
-  const nSeries = glue.slerp_series();
-  SLERP_SERIES.u = O().slice(0, nSeries / 2);
-  SLERP_SERIES.v = O().slice(nSeries / 2, nSeries);
+
   for (let i = 0, n; (n = glue.drift_strategy_name(i)) > 0; i++) STRATEGIES.push(name(n));
   for (let i = 0, n; (n = glue.drift_source_name(i)) > 0; i++) SOURCES.push(name(n));
   const nRates = glue.drift_rates();

@@ -55,47 +55,6 @@ pub fn euler_order_name(i: u32) -> u32 {
     }
 }
 
-/// What the JS ports of `from_euler` and `to_euler` need of Euler order `i`, into the result
-/// area: its axes as written (three indices 0-2), whether it is extrinsic (1 or 0), and
-/// [`euler::permutation`] of it (`i j k`, proper 1 or 0, the sign). Returns how many numbers
-/// (9), or 0 past the end.
-#[wasm_bindgen]
-#[must_use]
-pub fn euler_order_layout(i: u32) -> u32 {
-    let Ok(o) = order(i) else { return 0 };
-    let ([pi, pj, pk], proper, sign) = euler::permutation(o);
-    let [a, b, c] = o.axes().map(|a| a.index());
-    #[allow(clippy::cast_precision_loss)]
-    let v = [
-        a,
-        b,
-        c,
-        usize::from(o.is_extrinsic()),
-        pi,
-        pj,
-        pk,
-        usize::from(proper),
-    ]
-    .map(|x| x as f64);
-    crate::io::put64(0, &v);
-    crate::io::put64(8, &[sign]);
-    9
-}
-
-/// The slerp series' coefficients ([`nodrift::batch::SLERP_SERIES`]: 16 `u`, then 16 `v`)
-/// into the result area, for the JS port of slerp; returns how many (32).
-#[wasm_bindgen]
-#[must_use]
-pub fn slerp_series() -> u32 {
-    let [u, v] = nodrift::batch::SLERP_SERIES;
-    put(&u);
-    // An array, not a Vec: nothing read at init may allocate (see `io::put_name`).
-    crate::io::put64(u.len(), &v.map(f64::from));
-    #[allow(clippy::cast_possible_truncation)]
-    let n = (u.len() + v.len()) as u32;
-    n
-}
-
 /// The index of the order `name` parses to (letters in either case, `-ext` suffix), or -1
 /// with the error kept.
 #[wasm_bindgen]

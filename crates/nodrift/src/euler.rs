@@ -312,10 +312,8 @@ pub fn to_euler(order: EulerOrder, q: Quat) -> Result<[f32; 3]> {
 /// The axis indices `(i, j, k)` of Bernardes and Viollet for the extrinsic form of `order`
 /// (`k` the third axis, also for proper sequences, where the sequence repeats `i`), whether
 /// the sequence is proper, and the sign of the permutation `(i, j, k)`: +1 for cyclic (XYZ),
-/// -1 otherwise. Public for ports of [`to_euler`] that must give its bits (the npm package's
-/// JS `toEuler` reads it at start-up).
-#[must_use]
-pub fn permutation(order: EulerOrder) -> ([usize; 3], bool, f64) {
+/// -1 otherwise.
+pub(crate) fn permutation(order: EulerOrder) -> ([usize; 3], bool, f64) {
     // The method is written for extrinsic sequences: intrinsic ones are the reversed sequence.
     let ext = if order.extrinsic {
         order

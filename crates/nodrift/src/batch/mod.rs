@@ -51,12 +51,6 @@ pub(crate) use lanes64::F64x2;
 pub(crate) use slerp::slerp_one;
 pub(crate) use soa::{hamilton, rotation_columns};
 
-/// The coefficients `[u, v]` of the slerp series (`c_i = u_i s² - v_i`, Eberly's series with
-/// the last term scaled for the tail) that [`slerp_quats`] and [`crate::interp::slerp`]
-/// evaluate: for ports of the kernel that must give its bits (the npm package's JS `slerp`
-/// reads them from here).
-pub const SLERP_SERIES: [[f32; 16]; 2] = slerp::UV;
-
 use glam::Quat;
 
 use lanes::F32x4;

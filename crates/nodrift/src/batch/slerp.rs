@@ -28,7 +28,7 @@ const ONE_PLUS_MU: f32 = 1.916_672_1;
 
 /// `[u, v]` with `u[i] = 1 / (k (2k + 1))` and `v[i] = k / (2k + 1)` for `k = i + 1`, the last
 /// pair times `1 + mu`.
-pub(crate) const UV: [[f32; TERMS]; 2] = {
+const UV: [[f32; TERMS]; 2] = {
     let mut c = [[0.0; TERMS]; 2];
     let mut i = 0;
     while i < TERMS {
