@@ -119,15 +119,13 @@ export function numbersInto(func, name, v, n, dst, at) {
 }
 
 /**
- * Whether `v` is a Float32Array whose prototype is `Float32Array.prototype` itself (no subclass
- * that could override `length`): then `v.length` is the intrinsic, and V8 compiles this check
- * and that read to a few instructions (calling the intrinsic getters through `.call` it does
- * not inline).
+ * Whether `v` is a Float32Array made by `Float32Array` itself (no subclass that could override
+ * `length`): then `v.length` is the intrinsic, and V8 compiles this check and that read to a few
+ * instructions, where it calls the intrinsic getters through `.call` without inlining them.
  */
 function isPlainF32(v) {
-  return ArrayBuffer.isView(v) && Object.getPrototypeOf(v) === F32_PROTO;
+  return v instanceof Float32Array && v.constructor === Float32Array;
 }
-const F32_PROTO = Float32Array.prototype;
 
 /** `out[i] = o[i]` for a Float32Array `out` (a site of its own, as `copyF32`). */
 function copyTo(out, o, n) {

@@ -246,24 +246,10 @@ export function quatLength(a, b, c, d) {
   return true;
 }
 
-/** glam's `DQuat * DVec3` (`mul_vec3`) of any f64 quaternion, into `RS[at..at + 3]` (f64). */
-function rotateF64(qx, qy, qz, qw, vx, vy, vz, at) {
-  const b2 = qx * qx + qy * qy + qz * qz;
-  const k1 = qw * qw - b2;
-  const d = (vx * qx + vy * qy + vz * qz) * 2.0;
-  const k3 = qw * 2.0;
-  const cx = qy * vz - vy * qz;
-  const cy = qz * vx - vz * qx;
-  const cz = qx * vy - vx * qy;
-  RS[at] = vx * k1 + qx * d + cx * k3;
-  RS[at + 1] = vy * k1 + qy * d + cy * k3;
-  RS[at + 2] = vz * k1 + qz * d + cz * k3;
-}
-
 // twin: quat_rotate_vec3 -> nodrift::quat::rotate_vec3
 export function quatRotateVec3(x, y, z, w, a, b, c) {
   if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return false;
-  // unitF64 and rotateF64, written out: V8 inlines small functions only up to a budget, and a
+  // unitF64 and glam's DQuat * DVec3, written out: V8 inlines small functions only up to a budget, and a
   // call it does not inline boxes every double argument (an allocation each).
   if (!finite4(x, y, z, w)) return false;
   const len = sqrt(x * x + y * y + z * z + w * w);
@@ -376,18 +362,25 @@ export function quatNlerp(ax, ay, az, aw, bx, by, bz, bw, t) {
 
 // twin: trs_single(TO_MAT4) -> nodrift::trs::Trs::to_mat4 (glam's f32 from_scale_rotation_translation)
 export function trsToMat4() {
-  const px0 = OP[0];
-  const py0 = OP[1];
-  const pz0 = OP[2];
-  const x = OP[3];
-  const y = OP[4];
-  const z = OP[5];
-  const w = OP[6];
-  const ax = OP[7];
-  const ay = OP[8];
-  const az = OP[9];
-  if (!finite4(x, y, z, w) || !isFinite(ax) || !isFinite(ay) || !isFinite(az)) return false;
-  if (!isFinite(px0) || !isFinite(py0) || !isFinite(pz0)) return false;
+  // One load of each shared array (a `var` is re-read at every use), results in locals, one
+  // finiteness test for all of them: V8 does not inline this kernel (too large), so it is
+  // written to do as little besides the arithmetic as it can.
+  const op = OP;
+  const rs = RS;
+  const px0 = op[0];
+  const py0 = op[1];
+  const pz0 = op[2];
+  const x = op[3];
+  const y = op[4];
+  const z = op[5];
+  const w = op[6];
+  const ax = op[7];
+  const ay = op[8];
+  const az = op[9];
+  // Finite inputs, tested as one sum: x - x is 0 for a finite x and NaN otherwise.
+  if (px0 - px0 + (py0 - py0) + (pz0 - pz0) + (x - x) + (y - y) + (z - z) + (w - w) + (ax - ax) + (ay - ay) + (az - az) !== 0) {
+    return false;
+  }
   const x2 = fr(x + x);
   const y2 = fr(y + y);
   const z2 = fr(z + z);
@@ -400,43 +393,34 @@ export function trsToMat4() {
   const wx = fr(w * x2);
   const wy = fr(w * y2);
   const wz = fr(w * z2);
-  RS[0] = fr(fr(1 - fr(yy + zz)) * ax);
-  RS[1] = fr(fr(xy + wz) * ax);
-  RS[2] = fr(fr(xz - wy) * ax);
-  RS[3] = 0 * ax;
-  RS[4] = fr(fr(xy - wz) * ay);
-  RS[5] = fr(fr(1 - fr(xx + zz)) * ay);
-  RS[6] = fr(fr(yz + wx) * ay);
-  RS[7] = 0 * ay;
-  RS[8] = fr(fr(xz + wy) * az);
-  RS[9] = fr(fr(yz - wx) * az);
-  RS[10] = fr(fr(1 - fr(xx + yy)) * az);
-  RS[11] = 0 * az;
-  RS[12] = px0;
-  RS[13] = py0;
-  RS[14] = pz0;
-  RS[15] = 1;
-  for (let i = 0; i < 11; i++) if (!isFinite(RS[i])) return false;
+  const m0 = fr(fr(1 - fr(yy + zz)) * ax);
+  const m1 = fr(fr(xy + wz) * ax);
+  const m2 = fr(fr(xz - wy) * ax);
+  const m4 = fr(fr(xy - wz) * ay);
+  const m5 = fr(fr(1 - fr(xx + zz)) * ay);
+  const m6 = fr(fr(yz + wx) * ay);
+  const m8 = fr(fr(xz + wy) * az);
+  const m9 = fr(fr(yz - wx) * az);
+  const m10 = fr(fr(1 - fr(xx + yy)) * az);
+  // `fits`: an f32 overflow is an error (the twin reports it).
+  if (m0 - m0 + (m1 - m1) + (m2 - m2) + (m4 - m4) + (m5 - m5) + (m6 - m6) + (m8 - m8) + (m9 - m9) + (m10 - m10) !== 0) return false;
+  rs[0] = m0;
+  rs[1] = m1;
+  rs[2] = m2;
+  rs[3] = 0 * ax;
+  rs[4] = m4;
+  rs[5] = m5;
+  rs[6] = m6;
+  rs[7] = 0 * ay;
+  rs[8] = m8;
+  rs[9] = m9;
+  rs[10] = m10;
+  rs[11] = 0 * az;
+  rs[12] = px0;
+  rs[13] = py0;
+  rs[14] = pz0;
+  rs[15] = 1;
   return true;
-}
-
-/** Whether ten numbers (already f32) are all finite: `Trs::is_finite`. */
-function finite10(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz) {
-  return isFinite(tx) && isFinite(ty) && isFinite(tz) && finite4(rx, ry, rz, rw) && isFinite(sx) && isFinite(sy) && isFinite(sz);
-}
-
-/** `Trs::transform_point` (`point`) or `transform_vector` of f32 inputs, rounded, into RS[0..3]. */
-function transformF32(tx, ty, tz, rx, ry, rz, rw, sx, sy, sz, vx, vy, vz, point) {
-  rotateF64(rx, ry, rz, rw, sx * vx, sy * vy, sz * vz, 0);
-  if (point) {
-    RS[0] = fr(RS[0] + tx);
-    RS[1] = fr(RS[1] + ty);
-    RS[2] = fr(RS[2] + tz);
-  } else {
-    RS[0] = fr(RS[0]);
-    RS[1] = fr(RS[1]);
-    RS[2] = fr(RS[2]);
-  }
 }
 
 // twin: trs_transform -> nodrift::trs::Trs::transform_point (point 1) / transform_vector (0)
@@ -454,9 +438,10 @@ export function trsTransform(point) {
   const v0 = OP[10];
   const v1 = OP[11];
   const v2 = OP[12];
-  if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
-  if (!isFinite(v0) || !isFinite(v1) || !isFinite(v2)) return false;
-  // transformF32, written out (see quatRotateVec3): R (S v) in f64, plus T for a point.
+  // Finite inputs, as one sum (see trsInverse).
+  if (a - a + (b - b) + (c - c) + (x - x) + (y - y) + (z - z) + (w - w) + (s0 - s0) + (s1 - s1) + (s2 - s2) !== 0) return false;
+  if (v0 - v0 + (v1 - v1) + (v2 - v2) !== 0) return false;
+  // R (S v) in f64 (glam's DQuat * DVec3), plus T for a point; written out (see quatRotateVec3).
   const px = s0 * v0;
   const py = s1 * v1;
   const pz = s2 * v2;
@@ -474,11 +459,6 @@ export function trsTransform(point) {
   RS[1] = ry;
   RS[2] = rz;
   return isFinite(rx) && isFinite(ry) && isFinite(rz);
-}
-
-/** `trs::is_identity` */
-function isIdentity(x, y, z, w) {
-  return x === 0 && y === 0 && z === 0 && abs(w) === 1;
 }
 
 /** Whether RS[0..10] (a transform just written) is finite: `trs::fits`. */
@@ -499,19 +479,27 @@ export function trsInverse() {
   const s0 = OP[7];
   const s1 = OP[8];
   const s2 = OP[9];
-  if (!finite10(a, b, c, x, y, z, w, s0, s1, s2)) return false;
+  // Finite inputs, as one sum (x - x is 0 for a finite x, NaN otherwise); helpers written out
+  // (see quatRotateVec3).
+  if (a - a + (b - b) + (c - c) + (x - x) + (y - y) + (z - z) + (w - w) + (s0 - s0) + (s1 - s1) + (s2 - s2) !== 0) return false;
   if (s0 === 0 || s1 === 0 || s2 === 0) return false;
   if (s0 === s1 && s1 === s2) {
-    // R^T t in f64 with the f32 conjugate, then scaled by 1 / s in f64.
+    // R^T t in f64 with the f32 conjugate (glam's DQuat * DVec3), then scaled by 1 / s in f64.
     const cx = -x;
     const cy = -y;
     const cz = -z;
-    rotateF64(cx, cy, cz, w, a, b, c, 0);
+    const b2 = cx * cx + cy * cy + cz * cz;
+    const k1 = w * w - b2;
+    const d = (a * cx + b * cy + c * cz) * 2.0;
+    const k3 = w * 2.0;
+    const ox = a * k1 + cx * d + (cy * c - b * cz) * k3;
+    const oy = b * k1 + cy * d + (cz * a - c * cx) * k3;
+    const oz = c * k1 + cz * d + (cx * b - a * cy) * k3;
     const k = 1.0 / s0;
     const inv = fr(1 / s0);
-    RS[0] = fr(-RS[0] * k);
-    RS[1] = fr(-RS[1] * k);
-    RS[2] = fr(-RS[2] * k);
+    RS[0] = fr(-ox * k);
+    RS[1] = fr(-oy * k);
+    RS[2] = fr(-oz * k);
     RS[3] = cx;
     RS[4] = cy;
     RS[5] = cz;
@@ -521,7 +509,7 @@ export function trsInverse() {
     RS[9] = inv;
     return fits10();
   }
-  if (isIdentity(x, y, z, w)) {
+  if (x === 0 && y === 0 && z === 0 && abs(w) === 1) {
     const i0 = fr(1 / s0);
     const i1 = fr(1 / s1);
     const i2 = fr(1 / s2);
@@ -562,11 +550,28 @@ export function trsMul() {
   const bs0 = OP[17];
   const bs1 = OP[18];
   const bs2 = OP[19];
-  if (!finite10(a0, a1, a2, ax, ay, az, aw, as0, as1, as2)) return false;
-  if (!finite10(b0, b1, b2, bx, by, bz, bw, bs0, bs1, bs2)) return false;
-  if (!((as0 === as1 && as1 === as2) || isIdentity(bx, by, bz, bw))) return false;
-  transformF32(a0, a1, a2, ax, ay, az, aw, as0, as1, as2, b0, b1, b2, true);
-  hamiltonF32(ax, ay, az, aw, bx, by, bz, bw, 3);
+  // Finite inputs, as one sum (see trsInverse); helpers written out (see quatRotateVec3).
+  const fa = a0 - a0 + (a1 - a1) + (a2 - a2) + (ax - ax) + (ay - ay) + (az - az) + (aw - aw) + (as0 - as0) + (as1 - as1) + (as2 - as2);
+  const fb = b0 - b0 + (b1 - b1) + (b2 - b2) + (bx - bx) + (by - by) + (bz - bz) + (bw - bw) + (bs0 - bs0) + (bs1 - bs1) + (bs2 - bs2);
+  if (fa + fb !== 0) return false;
+  const uniform = as0 === as1 && as1 === as2;
+  if (!uniform && !(bx === 0 && by === 0 && bz === 0 && abs(bw) === 1)) return false;
+  // Trs::transform_point of b's translation by a: R (S p) + T in f64.
+  const px = as0 * b0;
+  const py = as1 * b1;
+  const pz = as2 * b2;
+  const q2 = ax * ax + ay * ay + az * az;
+  const k1 = aw * aw - q2;
+  const d = (px * ax + py * ay + pz * az) * 2.0;
+  const k3 = aw * 2.0;
+  RS[0] = fr(px * k1 + ax * d + (ay * pz - py * az) * k3 + a0);
+  RS[1] = fr(py * k1 + ay * d + (az * px - pz * ax) * k3 + a1);
+  RS[2] = fr(pz * k1 + az * d + (ax * py - px * ay) * k3 + a2);
+  // glam's f32 Quat * Quat (SIMD128 lane order: see hamiltonF32).
+  RS[3] = fr(fr(fr(aw * bx) + fr(ax * bw)) + fr(fr(ay * bz) - fr(az * by)));
+  RS[4] = fr(fr(fr(aw * by) - fr(ax * bz)) + fr(fr(ay * bw) + fr(az * bx)));
+  RS[5] = fr(fr(fr(aw * bz) + fr(ax * by)) + fr(fr(az * bw) - fr(ay * bx)));
+  RS[6] = fr(fr(fr(aw * bw) - fr(ax * bx)) + fr(-fr(ay * by) - fr(az * bz)));
   RS[7] = fr(as0 * bs0);
   RS[8] = fr(as1 * bs1);
   RS[9] = fr(as2 * bs2);

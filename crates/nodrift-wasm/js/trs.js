@@ -23,6 +23,17 @@ var VA = V;
 const T = new Float64Array(20);
 const S = new Float64Array(3);
 
+/**
+ * Whether `v` is a Float32Array of length 3 made by `Float32Array` itself (no subclass that
+ * could change `length`), the fields of every Trs: read at sites of their own, which V8
+ * compiles to a few loads (the general path, `numbersInto`, sees every kind of array and is
+ * megamorphic). `instanceof` and `.constructor` are map checks for V8 where `ArrayBuffer.isView`
+ * and `Object.getPrototypeOf` are calls (measured: reading a Trs took twice as long with them).
+ */
+function isVec3F32(v) {
+  return v instanceof Float32Array && v.constructor === Float32Array && v.length === 3;
+}
+
 // The names of the fields in messages, made once (a template per call allocates).
 const FIELDS = {
   this: ["this.translation", "this.rotation", "this.scale"],
@@ -36,16 +47,41 @@ function readT(func, name, v, at = 0) {
   const t = v.translation;
   const r = v.rotation;
   const s = v.scale;
-  numbersInto(func, f[0], t, 3, S, 0);
-  const t0 = S[0];
-  const t1 = S[1];
-  const t2 = S[2];
+  let t0;
+  let t1;
+  let t2;
+  if (isVec3F32(t)) {
+    t0 = t[0];
+    t1 = t[1];
+    t2 = t[2];
+  } else {
+    numbersInto(func, f[0], t, 3, S, 0);
+    t0 = S[0];
+    t1 = S[1];
+    t2 = S[2];
+  }
   readQ(func, f[1], r);
   const rx = QA[0];
   const ry = QA[1];
   const rz = QA[2];
   const rw = QA[3];
-  numbersInto(func, f[2], s, 3, S, 0);
+  let s0;
+  let s1;
+  let s2;
+  if (isVec3F32(s)) {
+    s0 = s[0];
+    s1 = s[1];
+    s2 = s[2];
+  } else {
+    numbersInto(func, f[2], s, 3, S, 0);
+    s0 = S[0];
+    s1 = S[1];
+    s2 = S[2];
+  }
+  // Written last, after every read of the user's objects.
+  T[at + 7] = s0;
+  T[at + 8] = s1;
+  T[at + 9] = s2;
   T[at] = t0;
   T[at + 1] = t1;
   T[at + 2] = t2;
@@ -53,9 +89,6 @@ function readT(func, name, v, at = 0) {
   T[at + 4] = ry;
   T[at + 5] = rz;
   T[at + 6] = rw;
-  T[at + 7] = S[0];
-  T[at + 8] = S[1];
-  T[at + 9] = S[2];
 }
 
 /** Reads `self` into T[0..10] and `other` into T[10..20], then stages both in `A` for a kernel. */
@@ -107,8 +140,8 @@ function give(func, out) {
   const t = out.translation;
   const s = out.scale;
   const r = out.rotation;
-  writable(func, "out.translation", t, 3);
-  writable(func, "out.scale", s, 3);
+  if (!isVec3F32(t)) writable(func, "out.translation", t, 3);
+  if (!isVec3F32(s)) writable(func, "out.scale", s, 3);
   object(func, "out.rotation", r, "a Quat to write into");
   try {
     t[0] = t0;
@@ -120,7 +153,18 @@ function give(func, out) {
   } catch (e) {
     throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
   }
-  setQ(func, r, rx, ry, rz, rw);
+  if (Array.isArray(r) || ArrayBuffer.isView(r)) {
+    setQ(func, r, rx, ry, rz, rw);
+    return out;
+  }
+  try {
+    r.x = rx;
+    r.y = ry;
+    r.z = rz;
+    r.w = rw;
+  } catch (e) {
+    throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
+  }
   return out;
 }
 
@@ -148,18 +192,36 @@ function finite3(func, name, v) {
 
 /** Fills `self` from the parts, checked (`F` names the caller in errors). */
 function build(self, F, translation, rotation, scale) {
-  const t = finite3(F, "translation", numbers(F, "translation", translation, 3));
+  const t = vec3Of(F, "translation", translation);
   let q;
   if (rotation === undefined) {
     q = new Quat();
   } else {
     q = rotationOf(F, rotation);
   }
-  const s = finite3(F, "scale", numbers(F, "scale", scale, 3));
-  store(F, self, "translation", new F32(t));
+  const s = vec3Of(F, "scale", scale);
+  store(F, self, "translation", t);
   store(F, self, "rotation", q);
-  store(F, self, "scale", new F32(s));
+  store(F, self, "scale", s);
   return self;
+}
+
+/** A new Float32Array(3) of the array-like `v`, each number finite as an f32 (no garbage made). */
+function vec3Of(F, name, v) {
+  numbersInto(F, name, v, 3, S, 0);
+  const x = S[0];
+  const y = S[1];
+  const z = S[2];
+  if (!(Number.isFinite(Math.fround(x)) && Number.isFinite(Math.fround(y)) && Number.isFinite(Math.fround(z)))) {
+    finite32(F, `${name}[0]`, x);
+    finite32(F, `${name}[1]`, y);
+    finite32(F, `${name}[2]`, z);
+  }
+  const out = new F32(3);
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  return out;
 }
 
 /** `self[key] = value`, or a TypeError naming the caller when `self` does not take it. */
