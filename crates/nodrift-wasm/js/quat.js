@@ -81,7 +81,9 @@ function f32s(x, y, z, w) {
  * does not inline are boxed, an allocation each).
  */
 function setK(func, out) {
-  if (out === null || typeof out !== "object" || Array.isArray(out) || typedArrayTag(out) !== undefined) {
+  // A Quat (the common case) is neither an array nor a typed array: `instanceof` is a map
+  // check for V8, where `typedArrayTag` is a call it does not inline.
+  if (!(out instanceof Quat) && (out === null || typeof out !== "object" || Array.isArray(out) || typedArrayTag(out) !== undefined)) {
     return setQ(func, out, RS[0], RS[1], RS[2], RS[3]);
   }
   const x = RS[0];
@@ -168,6 +170,13 @@ function give3(F, out) {
     v[1] = RS[1];
     v[2] = RS[2];
     return v;
+  }
+  // A plain Float32Array(3) (the common `out`), written here: a site that sees only those.
+  if (out instanceof F32 && out.constructor === F32 && out.length === 3) {
+    out[0] = RS[0];
+    out[1] = RS[1];
+    out[2] = RS[2];
+    return out;
   }
   return result(F, out, RS, 3);
 }
@@ -576,11 +585,17 @@ export class Quat {
   /** Rotates the vector (`x, y, z` or `[x, y, z]`): `q v q^-1`, as a new Float32Array(3) or into `out`. */
   rotateVec3(a, b, c, d) {
     const F = "Quat.rotateVec3";
-    const used = readV(F, "v", a, b, c);
-    const out = used === 3 ? d : b;
-    const x = VA[0];
-    const y = VA[1];
-    const z = VA[2];
+    let x = a;
+    let y = b;
+    let z = c;
+    let out = d;
+    // Three numbers, the common case, are taken as they are; anything else goes through readV.
+    if (typeof a !== "number" || typeof b !== "number" || typeof c !== "number") {
+      out = readV(F, "v", a, b, c) === 3 ? d : b;
+      x = VA[0];
+      y = VA[1];
+      z = VA[2];
+    }
     if (this === null || typeof this !== "object") notQuat(F, "this", this);
     const ax = this.x;
     const ay = this.y;
