@@ -4,12 +4,9 @@ import { num, numbers, result, writeInto } from "./args.js";
 import { putMatrix, Q, readQ, readV, V } from "./quat.js";
 import { O, fail } from "./wasm.js";
 
-// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
-// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
-// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+// The shared arrays under module-local `var` names (why: see kernels.js, OP and RS).
 var QA = Q;
 var VA = V;
-
 
 /** Runs `f` on the matrix `m` (read first, 16 numbers) and writes the result back into `m`. */
 function inPlace(F, m, f) {
@@ -84,5 +81,4 @@ export function quantizeScale(scale, grid, out = undefined) {
   if (raw.matrix_quantize_scale(s[0], s[1], s[2], g) !== 0) throw fail(F);
   return result(F, out, o, 3);
 }
-
 

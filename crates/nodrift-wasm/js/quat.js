@@ -9,14 +9,11 @@ import {
 } from "./kernels.js";
 import { clip, fail, I, O, order } from "./wasm.js";
 
-// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
-// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
-// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+// The shared arrays under module-local `var` names (why: see kernels.js, OP and RS).
 var RS = K;
 
-
 const fround = Math.fround;
-// (A `var`, as QA below: the hot methods call it many times, and a `const` read costs a hole check.)
+// (A `var` too: the hot methods call it many times.)
 var fr = Math.fround;
 
 // The components of the last quaternion read by `readQ` and vector read by `readV`: in
@@ -25,10 +22,7 @@ var fr = Math.fround;
 export const Q = new Float64Array(4);
 export const V = new Float64Array(3);
 
-
-// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
-// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
-// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+// (Read through `var`s, as RS above.)
 var QA = Q;
 var VA = V;
 
@@ -105,7 +99,7 @@ function setK(func, out) {
  * The operands of the value operation in progress, as the core takes them: `this` in P[0..4],
  * the other quaternion (or a vector) in P[4..8], a parameter in P[8]. A Float32Array, so a
  * store rounds exactly as the wasm boundary rounds an `f32` argument, and the kernels (which
- * take f32 operands) and their wasm twins get the same numbers. A `var`: see QA above.
+ * take f32 operands) and their wasm twins get the same numbers. A `var`: see RS above.
  */
 var P = new Float32Array(9);
 
@@ -429,7 +423,6 @@ export class Quat {
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 
-
   /** The exact Hamilton product `this * r` of any two quaternions (not renormalized). */
   hamilton(r, out = undefined) {
     const F = "Quat.hamilton";
@@ -449,7 +442,6 @@ export class Quat {
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 
-
   /** The conjugate `[-x, -y, -z, w]`: the inverse rotation of a unit quaternion. */
   conjugate(out = undefined) {
     const F = "Quat.conjugate";
@@ -462,7 +454,6 @@ export class Quat {
     if (!quatConjugate(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_conjugate(ax, ay, az, aw)), 4);
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
-
 
   /** The inverse `conjugate / |q|^2`. */
   inverse(out = undefined) {
@@ -477,7 +468,6 @@ export class Quat {
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 
-
   /** `this / |this|` (in f64). */
   normalize(out = undefined) {
     const F = "Quat.normalize";
@@ -490,7 +480,6 @@ export class Quat {
     if (!quatNormalize(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_normalize(ax, ay, az, aw)), 4);
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
-
 
   /** The quaternion logarithm. */
   log(out = undefined) {
@@ -506,7 +495,6 @@ export class Quat {
     return giveK("Quat.exp", out);
   }
 
-
   /** The length `|q|`, in f64 (finite for every finite quaternion). */
   length() {
     const F = "Quat.length";
@@ -519,7 +507,6 @@ export class Quat {
     if (!quatLength(fr(ax), fr(ay), fr(az), fr(aw))) twin(F, (O(), raw.quat_length(ax, ay, az, aw)), 1);
     return RS[0];
   }
-
 
   /** The 4D dot product with `r`, in f64. */
   dot(r) {
@@ -539,7 +526,6 @@ export class Quat {
     if (!quatDot(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw))) twin(F, (O(), raw.quat_pair(DOT, ax, ay, az, aw, bx, by, bz, bw, 0)), 1);
     return RS[0];
   }
-
 
   /** Whether every component is within `epsilon` (default 1e-6, finite and >= 0) of `r`'s. */
   equals(r, epsilon = 1e-6) {
@@ -561,7 +547,6 @@ export class Quat {
     return RS[0] === 1;
   }
 
-
   /** The angle in radians, in `[0, pi]`, of the rotation from `this` to `b`; exact for tiny angles. */
   angleTo(b) {
     const F = "Quat.angleTo";
@@ -580,7 +565,6 @@ export class Quat {
     if (!quatAngleTo(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw))) twin(F, (O(), raw.quat_pair(ANGLE, ax, ay, az, aw, bx, by, bz, bw, 0)), 1);
     return RS[0];
   }
-
 
   /** Rotates the vector (`x, y, z` or `[x, y, z]`): `q v q^-1`, as a new Float32Array(3) or into `out`. */
   rotateVec3(a, b, c, d) {
@@ -700,7 +684,6 @@ export class Quat {
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
 
-
   /** Slerp along the longer arc. */
   slerpLong(b, t, out = undefined) {
     read2("Quat.slerpLong", this, b, "b");
@@ -729,7 +712,6 @@ export class Quat {
     if (!quatNlerp(fr(ax), fr(ay), fr(az), fr(aw), fr(bx), fr(by), fr(bz), fr(bw), fr(t))) twin(F, (O(), raw.quat_interp(NLERP, ax, ay, az, aw, bx, by, bz, bw, t)), 4);
     return out === undefined ? new Quat(RS[0], RS[1], RS[2], RS[3]) : setK(F, out);
   }
-
 
 
   /** This rotation to the power `t`: the same axis, `t` times the angle. */

@@ -10,12 +10,9 @@ import { Q, Quat, readQ, readV, V } from "./quat.js";
 import { Trs } from "./trs.js";
 import { clip, describe, fail, O, RATES, SOURCES, STRATEGIES, wasmMemory } from "./wasm.js";
 
-// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
-// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
-// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+// The shared arrays under module-local `var` names (why: see kernels.js, OP and RS).
 var QA = Q;
 var VA = V;
-
 
 const dispose = typeof Symbol.dispose === "symbol" ? Symbol.dispose : undefined;
 

@@ -7,14 +7,11 @@ import { A, K, trsInverse, trsMul, trsToMat4, trsTransform } from "./kernels.js"
 import { f32String, putMatrix, Q, Quat, readQ, readV, setQ, twin, V } from "./quat.js";
 import { clip, fail, O } from "./wasm.js";
 
-// Module-local names of the shared typed arrays, as `var`: an imported or exported binding,
-// and a module-level `const` too, is read with a hole check (V8 checks for the temporal dead
-// zone), bytecode that counts against V8's inlining budget for hot functions; a `var` is not.
+// The shared arrays under module-local `var` names (why: see kernels.js, OP and RS).
 var OP = A;
 var RS = K;
 var QA = Q;
 var VA = V;
-
 
 // The numbers of the last one or two transforms read by `readT`: `this` at 0, `other` at 10,
 // each as translation, rotation, scale. Read into this buffer, so that reading allocates
