@@ -264,11 +264,14 @@ export class Quat {
     if (typeof x !== "number" || typeof y !== "number" || typeof z !== "number" || typeof w !== "number") {
       badComponents("new Quat", x, y, z, w);
     }
-    const a = fround(x);
-    const b = fround(y);
-    const c = fround(z);
-    const d = fround(w);
-    if (!(Number.isFinite(a) && Number.isFinite(b) && Number.isFinite(c) && Number.isFinite(d))) badComponents("new Quat", x, y, z, w);
+    const a = fr(x);
+    const b = fr(y);
+    const c = fr(z);
+    const d = fr(w);
+    // Finite, as one sum (x - x is 0 for a finite x, NaN otherwise): small bytecode, so that V8
+    // inlines the constructor into the methods that return a new Quat (a call it does not
+    // inline boxes every double argument).
+    if (a - a + (b - b) + (c - c) + (d - d) !== 0) badComponents("new Quat", x, y, z, w);
     this.x = a;
     this.y = b;
     this.z = c;
