@@ -149,6 +149,12 @@ export function numbers(func, name, v, n) {
  * that is not detached) and returns its length.
  */
 export function writable(func, name, out, n, offset = 0) {
+  if (isPlainF32(out)) {
+    // The common case (a Trs's fields, a Float32Array `out`), without the intrinsic getters.
+    const len = out.length;
+    if (len < offset + n || (offset === 0 && len !== n)) throw wrongLength(func, name, len, offset === 0 ? n : `at least ${offset + n}`);
+    return len;
+  }
   const what = `an array of ${n} numbers to write into`;
   object(func, name, out, what);
   const tag = taTag.call(out);

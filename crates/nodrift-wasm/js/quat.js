@@ -165,13 +165,6 @@ function give3(F, out) {
     v[2] = RS[2];
     return v;
   }
-  // A plain Float32Array(3) (the common `out`), written here: a site that sees only those.
-  if (out instanceof F32 && out.constructor === F32 && out.length === 3) {
-    out[0] = RS[0];
-    out[1] = RS[1];
-    out[2] = RS[2];
-    return out;
-  }
   return result(F, out, RS, 3);
 }
 

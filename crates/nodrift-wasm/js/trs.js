@@ -2,7 +2,7 @@
 // The small operations run in JS (kernels.js: the core's formulas, the core's bits); matrix
 // decomposition, and every error, come from the core through one wasm call.
 import * as raw from "./nodrift_bg.js";
-import { F32, finite, finite32, numbers, numbersInto, object, result, typeError, writable, writeInto } from "./args.js";
+import { F32, finite, finite32, numbersInto, object, result, typeError, writable, writeInto } from "./args.js";
 import { A, K, trsInverse, trsMul, trsToMat4, trsTransform } from "./kernels.js";
 import { f32String, putMatrix, Q, Quat, readQ, readV, setQ, twin, V } from "./quat.js";
 import { clip, fail, O } from "./wasm.js";
@@ -20,17 +20,6 @@ var VA = V;
 const T = new Float64Array(20);
 const S = new Float64Array(3);
 
-/**
- * Whether `v` is a Float32Array of length 3 made by `Float32Array` itself (no subclass that
- * could change `length`), the fields of every Trs: read at sites of their own, which V8
- * compiles to a few loads (the general path, `numbersInto`, sees every kind of array and is
- * megamorphic). `instanceof` and `.constructor` are map checks for V8 where `ArrayBuffer.isView`
- * and `Object.getPrototypeOf` are calls (measured: reading a Trs took twice as long with them).
- */
-function isVec3F32(v) {
-  return v instanceof Float32Array && v.constructor === Float32Array && v.length === 3;
-}
-
 // The names of the fields in messages, made once (a template per call allocates).
 const FIELDS = {
   this: ["this.translation", "this.rotation", "this.scale"],
@@ -44,41 +33,20 @@ function readT(func, name, v, at = 0) {
   const t = v.translation;
   const r = v.rotation;
   const s = v.scale;
-  let t0;
-  let t1;
-  let t2;
-  if (isVec3F32(t)) {
-    t0 = t[0];
-    t1 = t[1];
-    t2 = t[2];
-  } else {
-    numbersInto(func, f[0], t, 3, S, 0);
-    t0 = S[0];
-    t1 = S[1];
-    t2 = S[2];
-  }
+  numbersInto(func, f[0], t, 3, S, 0);
+  const t0 = S[0];
+  const t1 = S[1];
+  const t2 = S[2];
   readQ(func, f[1], r);
   const rx = QA[0];
   const ry = QA[1];
   const rz = QA[2];
   const rw = QA[3];
-  let s0;
-  let s1;
-  let s2;
-  if (isVec3F32(s)) {
-    s0 = s[0];
-    s1 = s[1];
-    s2 = s[2];
-  } else {
-    numbersInto(func, f[2], s, 3, S, 0);
-    s0 = S[0];
-    s1 = S[1];
-    s2 = S[2];
-  }
+  numbersInto(func, f[2], s, 3, S, 0);
   // Written last, after every read of the user's objects.
-  T[at + 7] = s0;
-  T[at + 8] = s1;
-  T[at + 9] = s2;
+  T[at + 7] = S[0];
+  T[at + 8] = S[1];
+  T[at + 9] = S[2];
   T[at] = t0;
   T[at + 1] = t1;
   T[at + 2] = t2;
@@ -137,8 +105,8 @@ function give(func, out) {
   const t = out.translation;
   const s = out.scale;
   const r = out.rotation;
-  if (!isVec3F32(t)) writable(func, "out.translation", t, 3);
-  if (!isVec3F32(s)) writable(func, "out.scale", s, 3);
+  writable(func, "out.translation", t, 3);
+  writable(func, "out.scale", s, 3);
   object(func, "out.rotation", r, "a Quat to write into");
   try {
     t[0] = t0;
@@ -150,18 +118,7 @@ function give(func, out) {
   } catch (e) {
     throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
   }
-  if (Array.isArray(r) || ArrayBuffer.isView(r)) {
-    setQ(func, r, rx, ry, rz, rw);
-    return out;
-  }
-  try {
-    r.x = rx;
-    r.y = ry;
-    r.z = rz;
-    r.w = rw;
-  } catch (e) {
-    throw new TypeError(`${func}: could not write the result into \`out\`: ${clip(e?.message ?? e)}`);
-  }
+  setQ(func, r, rx, ry, rz, rw);
   return out;
 }
 
